@@ -117,9 +117,13 @@ HEADER = '''
 # (thesis Appendix A, Table A.3). Edit the generator, not this file.
 #
 # Interpretations (not stated in the thesis):
-# - Table A.3's CGz is positive DOWNWARDS from the waterline origin: cog z = -CGz. Evidence: with
-#   z up the LNGC's solid-filling roll resonance would be far above the thesis's 0.44 rad/s
-#   (GM about 10 m); with z down it is reproduced (tests/test_mpls20_case.py checks it).
+# - Table A.3's CGz is positive DOWNWARDS from the waterline origin: cog z = -CGz. Evidence: the
+#   thesis's beam-sea roll resonances. With z down, the parametric hulls give the LNGC's solid
+#   filling 0.43 rad/s (thesis 0.44), its 30 % fresh-water hull roll 0.34 (0.32) and the FLNG 0.57
+#   (0.52); with z up the LNGC's GM would be about 10 m and its roll resonance near 0.6 rad/s
+#   (tests/integration/test_mpls20_roll_resonance.py checks the z-down figures). The thesis's
+#   stability chapter (30 % LNG GM0 4.13 m) does not fit its own RAOs on any one hull: with that
+#   GM the 30 % fresh-water hull roll would be near 0.15 rad/s, not 0.32 (docs/mpls20-results.md).
 # - Vessel origins on the centreline at the calm waterline: FLNG mid-length of the 360 m hull,
 #   LNGC 134.62 m aft of its bow. The rigid CoG x is put above the centre of buoyancy ("lcb").
 # - LNGC tanks: inner bottom 2.5 m above keel, 3 m cofferdams, the row shifted 5.5 m aft of a

@@ -90,6 +90,17 @@ class LNGCHullParameters:
     transom above the waterline (the transom is dry at the design draft);
     ``transom_breadth_fraction``: transom half-breadth at deck as a fraction of breadth / 2.
     ``displacement``: volume below z = 0 that the fullness of the ends is tuned to.
+    ``keel_fineness`` c in [0, 1): how much finer the end waterlines get from the waterline to the
+    keel (the ends' fullness exponent scales with 1 + c z/T): with the displacement fixed, a larger c
+    gives V-shaped end sections under a fuller waterplane, so a larger BM. ``flare`` f >= 0: how much
+    fuller the end waterlines get from the waterline to the deck (exponent x (1 + f z/freeboard)).
+
+    The defaults are the MPLS20 carrier. The hull lines are not published; the fine, V-shaped ends
+    under a full waterplane (C_wp about 0.88, KM 19.2 m) were chosen because they reproduce both roll
+    figures of the thesis's RAOs with Table A.3's mass data (solid filling 0.43 rad/s, thesis 0.44;
+    30 % fresh water 0.34, thesis 0.32), where the earlier U-shaped ends (c = 0.4, KM 17.2 m) gave
+    0.30 and 0.15 rad/s (docs/mpls20-results.md). No flare above the full waterline, so that the bow
+    clears the FLNG's 40 m Mooring Bay notch by 5 m (:func:`mooring_bay_clearance`).
     """
 
     length: float = _field(282.0)
@@ -99,16 +110,20 @@ class LNGCHullParameters:
     displacement: float = _field(103921.0)
     bow_to_origin: float = _field(134.62)
     bilge_radius: float = _field(2.5, positive=False)
-    entrance_length: float = _field(95.0)
-    run_length: float = _field(75.0)
+    entrance_length: float = _field(110.0)
+    run_length: float = _field(90.0)
     stem_rake: float = _field(8.0, positive=False)
     stern_cutup: float = _field(10.0, positive=False)
     transom_height: float = _field(2.0)
     transom_breadth_fraction: float = _field(0.75, positive=False)
+    keel_fineness: float = _field(0.9, positive=False)
+    flare: float = _field(0.0, positive=False)
 
     def __post_init__(self):
         _check_positive(self)
         _check_common(self.breadth, self.draft, self.depth, self.bilge_radius)
+        require_range("keel_fineness", self.keel_fineness, 0.0, 1.0, high_inclusive=False)
+        require_range("flare", self.flare, 0.0, 1.0)
         if self.entrance_length + self.run_length >= self.length:
             raise InputError("entrance_length", f"entrance_length + run_length must be < length "
                                                 f"({self.length:g} m), got {self.entrance_length + self.run_length:g} m")
@@ -459,8 +474,9 @@ class _LNGCShape(_Shape):
     Entrance (t from 0 at the stem to 1 at the parallel midbody): s = 1 - (1 - t)^p_e(z). Run (t from
     0 at the stern contour to 1 at the midbody): s = tau(z) + (1 - tau(z)) (1 - (1 - t)^p_r(z)), tau
     the transom's half-breadth fraction (0 below the transom). Exponents p = fullness x p0 x (1 +
-    0.4 z/T) below the waterline (finer towards the keel) and x (1 + 0.3 z/freeboard) above it
-    (flare), at least 1. The stem is straight and raked by ``stem_rake``; the stern contour below the
+    c z/T) below the waterline (c = ``keel_fineness``: finer towards the keel) and x (1 + f
+    z/freeboard) above it (f = ``flare``: fuller towards the deck), at least 1. The stem is
+    straight and raked by ``stem_rake``; the stern contour below the
     transom curves forward by up to ``stern_cutup`` at the keel.
     """
 
@@ -489,7 +505,7 @@ class _LNGCShape(_Shape):
 
     def _exponent(self, p0: float, fullness: float, z: np.ndarray) -> np.ndarray:
         T, F = self.p.draft, self.freeboard
-        factor = np.where(z < 0, 1.0 + 0.4 * z / T, 1.0 + 0.3 * z / F)
+        factor = np.where(z < 0, 1.0 + self.p.keel_fineness * z / T, 1.0 + self.p.flare * z / F)
         return np.maximum(1.0, fullness * p0 * factor)
 
     def mapping(self, fullness):
