@@ -8,6 +8,8 @@ mass, restoring and tank terms of each condition, which enter a batched 12 x 12 
 
 from __future__ import annotations
 
+from concurrent.futures import Executor
+
 import numpy as np
 import xarray as xr
 
@@ -37,14 +39,15 @@ def gap_elevation(exterior: xr.Dataset, rao: xr.DataArray) -> xr.DataArray:
 
 
 def transfer_study(case: Case, name: str, *, progress: bool = True, cache_dir=None,
-                   omega=None, headings=None) -> tuple[xr.Dataset, xr.Dataset]:
+                   omega=None, headings=None, executor: Executor | None = None) -> tuple[xr.Dataset, xr.Dataset]:
     """Coupled RAOs and relative motions of one transfer study of the case (``[transfer.NAME]``).
 
     Returns two Datasets (their ``dof`` coordinates differ, so they are kept apart):
     the motions, with ``rao`` (condition, body, omega, wave_direction, dof), the exterior
     coefficients of the system and ``gap_elevation`` when the study has a gap line; and the
     relative motions, ``relative_motion`` (condition, wave_direction, omega, dof: x, y, z, roll,
-    pitch, yaw). Every condition is balance-checked before the BEM runs.
+    pitch, yaw). Every condition is balance-checked before the BEM runs. With ``executor`` the
+    arrangement's frequencies are solved on it (:func:`offload.bem.solve.solve_exterior`).
     """
     if name not in case.transfer:
         raise InputError("transfer", f"unknown study {name!r}; the case has {sorted(case.transfer)}")
@@ -60,13 +63,13 @@ def transfer_study(case: Case, name: str, *, progress: bool = True, cache_dir=No
     # resonance (WAMIT test 19: A33 at 7 s off by 73 % indirect, 0.8 % direct; docs/validation-test19.md)
     if study.gap_points is None:
         ext = solve_exterior(bodies, case.environment, w, b, progress=progress, cache_dir=cache_dir,
-                             method="direct", description=f"BEM {study.arrangement}")
+                             method="direct", description=f"BEM {study.arrangement}", executor=executor)
     else:  # the gap's free surface panelled: elevations by the direct method, optional damping lid
         lid = gap_lid_mesh(bodies[0], bodies[1], x_range=study.gap_lid_x_range,
                            panel_length=min(models[v].hull.panel_size for v in vessels))
         ext = solve_exterior_with_damping_lid(bodies, case.environment, w, b, lid, study.gap_lid_epsilon,
                                               relative=True, field_points=study.gap_points, cache_dir=cache_dir,
-                                              use_cache=True, progress=progress)
+                                              use_cache=True, progress=progress, executor=executor)
     w = ext["omega"].values
     sweep_vessel, sweep = study.sweep
     if len(sweep) == 1:  # no sweep: label by the vessel that carries liquid, else the last (the carrier)

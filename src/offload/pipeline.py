@@ -18,6 +18,7 @@ import hashlib
 import json
 import os
 import warnings
+from concurrent.futures import Executor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -69,12 +70,14 @@ def _json_default(obj):
 
 @dataclass
 class RunContext:
-    """Where a run writes, its key, and the figures collected for the report."""
+    """Where a run writes, its key, the executor of its BEM frequency sweeps (None: this process)
+    and the figures collected for the report."""
 
     case: Case
     out: Path
     progress: bool = True
     log: object = print
+    executor: Executor | None = None
     figures: list = field(default_factory=list)  # (section, png name, caption)
 
     @property
@@ -206,7 +209,7 @@ def stage_seakeeping(ctx: RunContext) -> dict:
         conditions = list(vessel.conditions)
         ctx.log(f"[seakeeping] {v}: {len(conditions)} conditions")
         ds = ctx.nc_stage(f"seakeeping_{v}", lambda v=v, c=conditions: _quiet(
-            vessel_raos, ctx.case, v, c, progress=ctx.progress, cache_dir=ctx.cache))
+            vessel_raos, ctx.case, v, c, progress=ctx.progress, cache_dir=ctx.cache, executor=ctx.executor))
         model = vessel_model(ctx.case, v)
         first = _quiet(loaded_condition, ctx.case, model, conditions[0])
         damping = {f"B{i}{i} {d}": ds["radiation_damping"].sel(influenced_dof=d, radiating_dof=d).values
@@ -280,7 +283,8 @@ def stage_transfer(ctx: RunContext) -> dict:
 
         def compute(part, name=name):
             if name not in both:
-                both[name] = _quiet(transfer_study, ctx.case, name, progress=ctx.progress, cache_dir=ctx.cache)
+                both[name] = _quiet(transfer_study, ctx.case, name, progress=ctx.progress, cache_dir=ctx.cache,
+                                    executor=ctx.executor)
             return both[name][part]
 
         motions = ctx.nc_stage(f"transfer_{name}", lambda: compute(0))
@@ -426,12 +430,17 @@ def check_stage_inputs(case: Case) -> None:
                              f"unknown site {site!r}; bundled sites: {', '.join(sorted(SITES))}")
 
 
-def run_case(case: Case, out: str | Path, *, progress: bool = True, log=print) -> dict:
-    """Run every stage of ``case`` into folder ``out``; return the summary (also ``summary.json``)."""
+def run_case(case: Case, out: str | Path, *, progress: bool = True, log=print,
+             executor: Executor | None = None) -> dict:
+    """Run every stage of ``case`` into folder ``out``; return the summary (also ``summary.json``).
+
+    ``executor`` (e.g. :func:`offload.cluster.cluster_executor`) solves the BEM frequencies of the
+    seakeeping and transfer stages on a cluster, with the same results and cache (docs/cluster.md);
+    None (default) solves them in this process."""
     from offload.report.html import write_report
 
     check_stage_inputs(case)
-    ctx = RunContext(case=case, out=Path(out), progress=progress, log=log)
+    ctx = RunContext(case=case, out=Path(out), progress=progress, log=log, executor=executor)
     ctx.out.mkdir(parents=True, exist_ok=True)
     hydro = stage_hydrostatics(ctx)
     summary: dict = {"case": case.name, "software_version": __version__, "fidelity": case.fidelity,

@@ -6,6 +6,7 @@ is constant (active ballasting, SPEC S1), only masses and tanks change.
 
 from __future__ import annotations
 
+from concurrent.futures import Executor
 from dataclasses import dataclass
 
 import numpy as np
@@ -121,17 +122,19 @@ def ratio_damping(lc: LoadedCondition, exterior: xr.Dataset | None, body: str | 
 
 
 def exterior_database(case: Case, model: VesselModel, omega=None, headings=None, *, progress=True,
-                      cache_dir=None, use_cache=True) -> xr.Dataset:
-    """The vessel's exterior radiation/diffraction database (cached per frequency)."""
+                      cache_dir=None, use_cache=True, executor: Executor | None = None) -> xr.Dataset:
+    """The vessel's exterior radiation/diffraction database (cached per frequency; the frequencies
+    on ``executor`` if given, :func:`offload.bem.solve.solve_exterior`)."""
     w = case.omega if omega is None else np.asarray(omega, float)
     b = case.wave_direction if headings is None else np.asarray(headings, float)
     return solve_exterior([BEMBody(model.name, model.hull.wetted, lid_mesh=model.hull.lid)], case.environment, w, b,
                           progress=progress, cache_dir=cache_dir, use_cache=use_cache,
-                          description=f"BEM {model.name}")
+                          description=f"BEM {model.name}", executor=executor)
 
 
 def vessel_raos(case: Case, vessel: str, conditions: list[str], omega=None, headings=None, *,
-                fidelity=None, progress=True, cache_dir=None, use_cache=True) -> xr.Dataset:
+                fidelity=None, progress=True, cache_dir=None, use_cache=True,
+                executor: Executor | None = None) -> xr.Dataset:
     """RAOs of ``vessel`` in each of ``conditions`` from one exterior solution.
 
     Returns a Dataset with ``rao`` (condition, omega, wave_direction, dof) [m/m, rad/m], the exterior
@@ -140,7 +143,7 @@ def vessel_raos(case: Case, vessel: str, conditions: list[str], omega=None, head
     model = vessel_model(case, vessel, fidelity)
     loaded = [loaded_condition(case, model, c) for c in conditions]  # validate all first
     ext = exterior_database(case, model, omega, headings, progress=progress, cache_dir=cache_dir,
-                            use_cache=use_cache)
+                            use_cache=use_cache, executor=executor)
     w = ext["omega"].values
     raos = [rao(ext, condition_matrices(lc, w, ext)) for lc in loaded]
     out = ext.copy()

@@ -32,18 +32,21 @@ variables on the lid panels and the mean power the lid dissipates per problem.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor
+from dataclasses import dataclass
+from functools import cached_property
 
 import capytaine as cpt
 import numpy as np
 import scipy.linalg as sla
 import xarray as xr
 from capytaine.bem.airy_waves import airy_waves_free_surface_elevation
-from tqdm.auto import tqdm
 
 from offload.bem.bodies import BEMBody, capytaine_system, mesh_fingerprint
 from offload.bem.cache import FrequencyCache, content_hash, default_cache_dir
 from offload.bem.solve import check_frequencies, check_headings, exterior_key
+from offload.bem.sweep import FrequencyTask, solve_frequencies
 from offload.environment import Environment
 from offload.errors import InputError, require_range
 
@@ -175,6 +178,52 @@ def _solve_frequency(gf, system, env: Environment, omega: float, headings: np.nd
     return ds.merge(extra, join="exact")
 
 
+@dataclass
+class LidTask(FrequencyTask):
+    """One frequency of :func:`solve_with_lid_coefficient` (a picklable task):
+    ``task(omega, kappa)`` -> its dataset. The Capytaine system and the Green function are built on
+    first use, once per process."""
+
+    bodies: list[BEMBody]
+    env: Environment
+    headings: np.ndarray
+    lid: cpt.Mesh
+    points: np.ndarray | None
+    keep_potentials: bool
+    green_function: object | None = None
+
+    @cached_property
+    def system(self):
+        return capytaine_system(self.bodies)
+
+    @cached_property
+    def gf(self):
+        if self.green_function is not None:
+            return self.green_function
+        # deterministic finite-depth Green function, as offload.bem.solve.bem_solver
+        return cpt.Delhommeau(finite_depth_prony_decomposition_method="fortran")
+
+    def __call__(self, omega: float, kappa: complex) -> xr.Dataset:
+        return _solve_frequency(self.gf, self.system, self.env, omega, self.headings, self.lid, kappa,
+                                self.points, self.keep_potentials)
+
+    def finish(self, ds: xr.Dataset) -> xr.Dataset:
+        """Excitation force and the lid's (and body panels') geometry added to solved frequencies."""
+        ds = ds.copy()
+        ds["excitation_force"] = ds["Froude_Krylov_force"] + ds["diffraction_force"]
+        lid = self.lid
+        ds = ds.assign_coords(lid_panel_x=("lid_panel", lid.faces_centers[:, 0]),
+                              lid_panel_y=("lid_panel", lid.faces_centers[:, 1]),
+                              lid_panel_area=("lid_panel", lid.faces_areas))
+        if self.keep_potentials:
+            body_mesh = self.system.mesh_including_lid.merged()
+            ds = ds.assign_coords(
+                body_panel_center=(("body_panel", "xyz"), body_mesh.faces_centers),
+                body_panel_normal=(("body_panel", "xyz"), body_mesh.faces_normals),
+                body_panel_area=("body_panel", body_mesh.faces_areas))
+        return ds.assign_attrs(_attrs(self.bodies, self.env, lid))
+
+
 def _attrs(bodies: list[BEMBody], env: Environment, lid: cpt.Mesh) -> dict:
     return dict(
         rho=env.rho, g=env.g, water_depth=float(env.depth), capytaine_version=cpt.__version__,
@@ -197,6 +246,8 @@ def solve_with_lid_coefficient(
     green_function=None,
     keep_potentials: bool = False,
     progress: bool = False,
+    executor: Executor | None = None,
+    on_result: Callable[[float, xr.Dataset], None] | None = None,
 ) -> xr.Dataset:
     """Exterior problem with the lid condition ``phi_z = (omega^2/g + kappa) phi`` on ``lid_mesh``.
 
@@ -215,6 +266,10 @@ def solve_with_lid_coefficient(
             panels (Capytaine's hull + interior lid, merged order) and the potentials on the lid
             panels, with the panels' centres, normals and areas (for far-field and energy checks).
         progress: show a progress bar over frequencies.
+        executor: None (default): solve here, one frequency after another; an executor (a Dask
+            cluster, :mod:`offload.cluster`): one task per frequency on it, the same results.
+        on_result: called as ``on_result(omega, ds)`` with each frequency's finished dataset (the
+            layout of the return value, one frequency) as it arrives: the cache's ``store``.
 
     Returns:
         The dataset described in the module docstring, sorted by frequency.
@@ -226,26 +281,13 @@ def solve_with_lid_coefficient(
         raise InputError("kappa", "lid coefficients must be finite")
     lid = _check_lid(lid_mesh)
     points = _check_points(field_points)
-    system = capytaine_system(bodies)
-    # deterministic finite-depth Green function, as offload.bem.solve.bem_solver
-    gf = cpt.Delhommeau(finite_depth_prony_decomposition_method="fortran") if green_function is None else green_function
-    parts = []
-    for i in tqdm(np.argsort(w), desc="BEM + damping lid", unit="freq", disable=not progress, leave=False):
-        parts.append(_solve_frequency(gf, system, env, float(w[i]), b, lid, complex(kap[i]), points,
-                                     keep_potentials))
-    out = xr.concat(parts, dim="omega")
-    out["excitation_force"] = out["Froude_Krylov_force"] + out["diffraction_force"]
-    out = out.assign_coords(lid_panel_x=("lid_panel", lid.faces_centers[:, 0]),
-                            lid_panel_y=("lid_panel", lid.faces_centers[:, 1]),
-                            lid_panel_area=("lid_panel", lid.faces_areas))
-    if keep_potentials:
-        body_mesh = system.mesh_including_lid.merged()
-        out = out.assign_coords(
-            body_panel_center=(("body_panel", "xyz"), body_mesh.faces_centers),
-            body_panel_normal=(("body_panel", "xyz"), body_mesh.faces_normals),
-            body_panel_area=("body_panel", body_mesh.faces_areas))
-    out.attrs.update(_attrs(bodies, env, lid))
-    return out
+    task = LidTask(bodies, env, b, lid, points, keep_potentials, green_function)
+    task.system  # noqa: B018  built here first: bad bodies raise before any solve
+    order = np.argsort(w)
+    store = None if on_result is None else (lambda om, ds: on_result(om, task.finish(ds)))
+    parts = solve_frequencies(task, w[order], [(complex(kap[i]),) for i in order], executor=executor,
+                              on_result=store, progress=progress, description="BEM + damping lid")
+    return task.finish(xr.concat(parts, dim="omega"))
 
 
 def solve_exterior_with_damping_lid(
@@ -263,6 +305,7 @@ def solve_exterior_with_damping_lid(
     cache_dir=None,
     use_cache: bool = False,
     progress: bool = False,
+    executor: Executor | None = None,
 ) -> xr.Dataset:
     """Exterior radiation/diffraction of ``bodies`` with Chen's (2005) damping lid on ``lid_mesh``.
 
@@ -285,6 +328,8 @@ def solve_exterior_with_damping_lid(
             holds, plus the lid mesh, ``epsilon``, ``relative``, ``keep_potentials`` and the Green
             function).
         progress: show a progress bar over frequencies.
+        executor: as :func:`solve_with_lid_coefficient`; each solved frequency is stored in the
+            cache as it arrives, so an interrupted sweep resumes.
 
     Returns:
         ``solve_exterior``'s dataset layout plus ``lid_*_elevation`` on the lid panels and
@@ -313,12 +358,9 @@ def solve_exterior_with_damping_lid(
         kappa = [lid_coefficient(om, eps, env.g, relative=relative) for om in missing]
         new = solve_with_lid_coefficient(bodies, env, missing, b, lid, kappa, field_points=points,
                                          green_function=green_function, keep_potentials=keep_potentials,
-                                         progress=progress)
-        for om in new["omega"].values:
-            one = new.sel(omega=[om])
-            if cache:
-                cache.store(float(om), one)
-            parts[float(om)] = one
+                                         progress=progress, executor=executor,
+                                         on_result=cache.store if cache else None)
+        parts.update({float(om): new.sel(omega=[om]) for om in new["omega"].values})
     out = xr.concat([parts[k] for k in sorted(parts)], dim="omega")
     out.attrs = _attrs(bodies, env, lid)
     out.attrs.update(damping_lid_epsilon=eps, damping_lid_relative=int(bool(relative)))

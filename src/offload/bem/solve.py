@@ -19,6 +19,9 @@ from __future__ import annotations
 import logging
 import os
 from collections.abc import Sequence
+from concurrent.futures import Executor
+from dataclasses import dataclass
+from functools import cached_property
 
 import capytaine as cpt
 import numpy as np
@@ -27,6 +30,7 @@ from tqdm.auto import tqdm
 
 from offload.bem.bodies import BEMBody, capytaine_system, mesh_fingerprint
 from offload.bem.cache import FrequencyCache, content_hash, default_cache_dir
+from offload.bem.sweep import FrequencyTask, solve_frequencies
 from offload.environment import Environment
 from offload.errors import InputError
 from offload.geometry.mesh_quality import check_panel_size
@@ -157,6 +161,29 @@ def _elevations(solver, results, system, env, omega, headings, points) -> xr.Dat
     )
 
 
+@dataclass
+class ExteriorTask(FrequencyTask):
+    """One frequency of :func:`solve_exterior` (a picklable task): ``task(omega)`` -> its dataset.
+    The Capytaine system and solver are built on first use, once per process."""
+
+    bodies: list[BEMBody]
+    env: Environment
+    headings: np.ndarray
+    field_points: np.ndarray | None
+    method: str
+
+    @cached_property
+    def system(self):
+        return capytaine_system(self.bodies)
+
+    @cached_property
+    def solver(self) -> cpt.BEMSolver:
+        return bem_solver(self.method)
+
+    def __call__(self, omega: float) -> xr.Dataset:
+        return _solve_one_frequency(self.solver, self.system, self.env, omega, self.headings, self.field_points)
+
+
 def exterior_key(bodies: list[BEMBody], env: Environment, headings: np.ndarray,
                  field_points: np.ndarray | None, method: str) -> str:
     """The cache key of an exterior computation (everything but the frequency)."""
@@ -182,6 +209,7 @@ def solve_exterior(
     progress: bool = True,
     method: str = "indirect",
     description: str = "BEM",
+    executor: Executor | None = None,
 ) -> xr.Dataset:
     """Solve the exterior radiation/diffraction problem of ``bodies`` at each frequency (SPEC S2-S3, S7).
 
@@ -196,6 +224,11 @@ def solve_exterior(
         use_cache: read and write the per-frequency cache.
         progress: show a progress bar over frequencies.
         method: Capytaine's boundary integral formulation ("indirect" or "direct").
+        description: the progress bar's label.
+        executor: None (default): the frequencies are solved here, one after another. A
+            ``concurrent.futures.Executor`` (e.g. :func:`offload.cluster.cluster_executor`): the
+            frequencies missing from the cache are solved as independent tasks on it, each stored in
+            the cache (here) as it arrives; the result is the same (docs/cluster.md).
 
     Returns:
         The hydrodynamic database (see the module docstring), sorted by frequency.
@@ -209,19 +242,19 @@ def solve_exterior(
     for body in bodies:  # a warning that names the panel size needed, before any solve
         check_panel_size(body.mesh, w, env.depth, g=env.g, field=f"mesh of {body.name}")
 
-    system = None
-    solver = None
-    parts = []
-    for om in tqdm(sorted(w), desc=description, unit="freq", disable=not progress, leave=False):
+    by_omega = {}
+    for om in w:
         ds = cache.load(float(om)) if cache else None
-        if ds is None:
-            if system is None:  # build lazily: a fully cached run never touches the BEM
-                system = capytaine_system(bodies)
-                solver = bem_solver(method)
-            ds = _solve_one_frequency(solver, system, env, float(om), b, fp)
-            if cache:
-                cache.store(float(om), ds)
-        parts.append(ds.drop_attrs() if hasattr(ds, "drop_attrs") else ds)
+        if ds is not None:
+            by_omega[float(om)] = ds
+    missing = [float(om) for om in sorted(w) if float(om) not in by_omega]
+    if missing:  # a fully cached run never touches the BEM
+        task = ExteriorTask(bodies, env, b, fp, method)
+        solved = solve_frequencies(task, missing, executor=executor, on_result=cache.store if cache else None,
+                                   progress=progress, description=description, total=len(w))
+        by_omega.update(zip(missing, solved))
+    parts = [by_omega[k] for k in sorted(by_omega)]
+    parts = [p.drop_attrs() if hasattr(p, "drop_attrs") else p for p in parts]
     out = xr.concat(parts, dim="omega")
     out["excitation_force"] = out["Froude_Krylov_force"] + out["diffraction_force"]
     out.attrs.update(

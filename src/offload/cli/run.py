@@ -10,13 +10,17 @@ import click
 @click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Output folder.")
 @click.option("--fidelity", default=None, help="Override the case's mesh fidelity: coarse | standard | thesis.")
 @click.option("--quiet", is_flag=True, help="No progress bars.")
-def run(case: str, out: str, fidelity: str | None, quiet: bool) -> None:
+@click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
+              help="Solve the BEM frequencies on the Dask cluster of this scheduler (same results and "
+                   "cache, kept here in OUT; docs/cluster.md). Default: this machine, no cluster.")
+def run(case: str, out: str, fidelity: str | None, quiet: bool, scheduler: str | None) -> None:
     """Run the whole study of CASE (a bundled name such as mpls20, or a case file) into OUT:
     netCDF results per stage, summary.json and report/index.html. Interrupted runs resume."""
     from dataclasses import replace
 
     from offload.case import load_case
     from offload.case.model import FIDELITY_LEVELS
+    from offload.cluster import cluster_executor
     from offload.errors import InputError
     from offload.pipeline import run_case
 
@@ -25,5 +29,8 @@ def run(case: str, out: str, fidelity: str | None, quiet: bool) -> None:
         if fidelity not in FIDELITY_LEVELS:
             raise InputError("--fidelity", f"must be one of {list(FIDELITY_LEVELS)}, got {fidelity!r}")
         c = replace(c, fidelity=fidelity)
-    run_case(c, out, progress=not quiet, log=click.echo)
+    with cluster_executor(scheduler) as executor:
+        if executor is not None:
+            click.echo(f"[cluster] BEM frequencies on the workers of {scheduler}")
+        run_case(c, out, progress=not quiet, log=click.echo, executor=executor)
     click.echo(f"done: {out}/summary.json, {out}/report/index.html")

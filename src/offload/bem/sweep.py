@@ -1,0 +1,87 @@
+"""The frequency sweep of a BEM computation: one independent task per frequency, run one after
+another here or on an executor (e.g. a Dask cluster, :mod:`offload.cluster`).
+
+Each frequency's problems (6N radiation, all diffractions) are independent of every other
+frequency's, so a sweep distributes without changing any result: a task carries its plain inputs
+(meshes, environment, headings) and builds its Capytaine objects where it runs. The caller receives
+every result as it arrives (to store it in the cache at once, so that a killed run resumes at the
+missing frequencies and a remote worker needs no shared disk) and the list in the order asked.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor, as_completed
+from functools import cached_property
+
+from tqdm.auto import tqdm
+
+
+class FrequencyTask:
+    """Base of a per-frequency solve whose heavy objects (Capytaine system, solver, Green function)
+    are ``functools.cached_property`` attributes: built on first use where the task runs, reused by
+    the next frequency in the same process, and left out when the task is pickled for a worker."""
+
+    def __getstate__(self) -> dict:
+        built = {name for cls in type(self).__mro__ for name, attr in vars(cls).items()
+                 if isinstance(attr, cached_property)}
+        return {k: v for k, v in self.__dict__.items() if k not in built}
+
+
+def solve_frequencies(
+    task: Callable[..., object],
+    omega: Sequence[float],
+    extra: Sequence[tuple] | None = None,
+    *,
+    executor: Executor | None = None,
+    on_result: Callable[[float, object], None] | None = None,
+    progress: bool = True,
+    description: str = "BEM",
+    total: int | None = None,
+) -> list:
+    """``[task(omega[i], *extra[i]) for i]``, serially or on ``executor``, in the order of ``omega``.
+
+    Args:
+        task: a picklable callable (a :class:`FrequencyTask`) of one frequency [rad/s] and its extra
+            arguments, returning that frequency's result.
+        omega: the frequencies to solve [rad/s].
+        extra: optional per-frequency extra arguments (e.g. the damping lid's coefficient).
+        executor: None: solve here one after another (the default: no cluster). Otherwise a
+            ``concurrent.futures.Executor`` (``distributed.Client.get_executor()``): one task per
+            frequency, submitted at once.
+        on_result: called as ``on_result(omega, result)`` in this process as each result arrives
+            (completion order with an executor); the cache's ``store``.
+        progress: show a progress bar of completed frequencies.
+        description: the bar's label.
+        total: the bar's total when some frequencies were done before (e.g. cached): it starts at
+            ``total - len(omega)``.
+
+    Returns:
+        The results in the order of ``omega``. If a task fails, the others still pending are
+        cancelled and the error is raised; results already handed to ``on_result`` stay there.
+    """
+    w = [float(x) for x in omega]
+    args = [(om, *(extra[i] if extra is not None else ())) for i, om in enumerate(w)]
+    total = len(w) if total is None else total
+    results: list = [None] * len(w)
+    with tqdm(total=total, initial=total - len(w), desc=description, unit="freq", disable=not progress,
+              leave=False) as bar:
+
+        def done(i: int, result) -> None:
+            results[i] = result
+            if on_result is not None:
+                on_result(w[i], result)
+            bar.update()
+
+        if executor is None:
+            for i, a in enumerate(args):
+                done(i, task(*a))
+            return results
+        futures = {executor.submit(task, *a): i for i, a in enumerate(args)}
+        try:
+            for future in as_completed(futures):
+                done(futures[future], future.result())
+        finally:  # after a failure (or Ctrl-C) nothing keeps computing on the cluster
+            for future in futures:
+                future.cancel()
+    return results
