@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from offload.bem.sweep import solve_frequencies
-from offload.cluster import check_address, cluster_executor, compare_workers, process_report
+from offload.cluster import check_address, cluster_executor, compare_workers, process_report, thread_counts
 from offload.errors import InputError
 from offload.netcdf import read_dataset
 
@@ -75,8 +75,21 @@ def test_workers_of_another_version_are_refused_and_other_threads_warned():
         compare_workers({**here, "offload": "9.9.9"}, {"tcp://w1": here})
     with pytest.raises(InputError, match=r"capytaine .*tcp://w2"):
         compare_workers(here, {"tcp://w1": here, "tcp://w2": {**here, "capytaine": "2.0"}})
+    with pytest.raises(InputError, match=r"offload .*scheduler"):  # it unpickles the tasks too
+        compare_workers(here, {"tcp://w1": here}, scheduler={**here, "offload": "0.0.1"})
     with pytest.warns(UserWarning, match="not bit for bit"):
-        compare_workers(here, {"tcp://w1": {**here, "threads": "OMP_NUM_THREADS=7"}})
+        compare_workers(here, {"tcp://w1": {**here, "threads": "OpenMP 7, BLAS 7"}})
+
+
+def test_thread_counts_follow_the_variables_openmp_and_openblas_read(monkeypatch):
+    for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS"):
+        monkeypatch.delenv(name, raising=False)
+    cores = len(os.sched_getaffinity(0))
+    assert thread_counts() == f"OpenMP {cores}, BLAS {cores}"  # unset: every core
+    monkeypatch.setenv("OMP_NUM_THREADS", "3")
+    assert thread_counts() == "OpenMP 3, BLAS 3"  # OpenBLAS falls back to OMP_NUM_THREADS
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "1")
+    assert thread_counts() == "OpenMP 3, BLAS 1"
 
 
 def _process_id(_omega: float) -> int:

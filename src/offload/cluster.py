@@ -1,9 +1,9 @@
 """A Dask cluster given by its scheduler's address, as a ``concurrent.futures.Executor`` for the
 BEM frequency sweeps (:func:`offload.bem.solve.solve_exterior`, docs/cluster.md).
 
-The address is checked, the scheduler reached and its workers compared with this process (same
-offload and Capytaine versions: the cache keys name this side's versions) within a few seconds,
-before any computation; every problem is an :class:`InputError` naming the ``--scheduler`` field.
+The address is checked, the scheduler reached and it and its workers compared with this process
+(same offload and Capytaine versions: the cache keys name this side's versions) within a few
+seconds, before any computation; every problem is an :class:`InputError` naming the ``--scheduler`` field.
 """
 
 from __future__ import annotations
@@ -38,36 +38,53 @@ def check_address(address: str, field: str = "--scheduler") -> str:
     return f"{parts.scheme}://{parts.netloc}"
 
 
-#: The environment variables that set the threads of Capytaine's OpenMP kernels and of BLAS/LAPACK.
-#: Dask's nanny sets each to 1 in a worker unless the worker's own environment sets it.
+#: The environment variables that set the threads of Capytaine's OpenMP kernels and of BLAS/LAPACK;
+#: Dask's nanny sets each to 1 in a worker unless the worker's environment sets it.
 THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
 
+def thread_counts() -> str:
+    """The threads this process's Capytaine kernels (OpenMP: ``OMP_NUM_THREADS``, else every core)
+    and BLAS (OpenBLAS: ``OPENBLAS_NUM_THREADS``, else ``GOTO_NUM_THREADS``, else the OpenMP count)
+    use, as ``"OpenMP n, BLAS m"``: the solves' rounding depends on them (docs/cluster.md)."""
+    def count(*names: str) -> int | None:
+        for name in names:
+            value = os.environ.get(name, "").split(",")[0].strip()
+            if value.isdigit() and int(value) > 0:
+                return int(value)
+        return None
+
+    omp = count("OMP_NUM_THREADS") or len(os.sched_getaffinity(0))
+    blas = count("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS") or omp
+    return f"OpenMP {omp}, BLAS {blas}"
+
+
 def process_report() -> dict:
-    """What a result depends on in one process: offload and Capytaine versions, thread settings
-    (the :data:`THREAD_VARIABLES`, "unset" where not set)."""
+    """What a result depends on in one process: offload and Capytaine versions, thread counts."""
     import capytaine
 
     from offload import __version__
 
-    threads = " ".join(f"{k}={os.environ.get(k, 'unset')}" for k in THREAD_VARIABLES)
-    return {"offload": __version__, "capytaine": capytaine.__version__, "threads": threads}
+    return {"offload": __version__, "capytaine": capytaine.__version__, "threads": thread_counts()}
 
 
-def compare_workers(local: dict, workers: dict[str, dict], field: str = "--scheduler") -> None:
-    """Raise :class:`InputError` if a worker runs another offload or Capytaine version than
-    ``local`` (its results would be cached under this side's key); warn if its thread settings
-    differ (results then agree to rounding, about 1e-16 relative, not bit for bit: docs/cluster.md)."""
+def compare_workers(local: dict, workers: dict[str, dict], field: str = "--scheduler",
+                    scheduler: dict | None = None) -> None:
+    """Raise :class:`InputError` if a worker (or the scheduler, which unpickles the tasks too) runs
+    another offload or Capytaine version than ``local``: its results would be cached under this
+    side's key. Warn if a worker's thread counts differ (results then agree to rounding, about 1e-16
+    relative, not bit for bit: docs/cluster.md). Reports as :func:`process_report`'s."""
+    versions = {**workers, **({"scheduler": scheduler} if scheduler is not None else {})}
     for name in ("offload", "capytaine"):
-        other = {w: r[name] for w, r in workers.items() if r[name] != local[name]}
+        other = {w: r[name] for w, r in versions.items() if r[name] != local[name]}
         if other:
-            raise InputError(field, f"{name} {local[name]} here but {sorted(set(other.values()))} on workers "
-                                    f"{sorted(other)}: install the same version on every worker")
+            raise InputError(field, f"{name} {local[name]} here but {sorted(set(other.values()))} on "
+                                    f"{sorted(other)}: install the same version on the scheduler and every worker")
     threads = {w: r["threads"] for w, r in workers.items() if r["threads"] != local["threads"]}
     if threads:
         warnings.warn(f"{field}: workers {sorted(threads)} run with {sorted(set(threads.values()))}, this process "
                       f"with {local['threads']}: results agree to rounding (~1e-16 relative), not bit for bit; "
-                      f"set these variables alike here and for `dask worker` (docs/cluster.md)", stacklevel=2)
+                      f"set OMP_NUM_THREADS alike here and for `dask worker` (docs/cluster.md)", stacklevel=2)
 
 
 @contextmanager
@@ -77,9 +94,9 @@ def cluster_executor(address: str | None, *, timeout: float = CONNECT_TIMEOUT,
     (``distributed.Client.get_executor()``); None for ``address=None`` (no cluster: the default).
 
     Raises :class:`InputError` (field ``field``) if the address is malformed, no scheduler answers
-    within ``timeout`` seconds [s], no worker joins within ``timeout`` seconds, or a worker runs other
-    versions (:func:`compare_workers`). The client is closed on exit.
-    """
+    within ``timeout`` seconds [s], no worker joins within ``timeout`` seconds, or the scheduler or a
+    worker cannot import offload or runs other versions (:func:`compare_workers`). The client is
+    closed on exit."""
     if address is None:
         yield None
         return
@@ -99,10 +116,11 @@ def cluster_executor(address: str | None, *, timeout: float = CONNECT_TIMEOUT,
                                     f"with `dask worker {address}`") from None
         try:
             workers = client.run(process_report)
-        except Exception as err:  # e.g. offload not installed on a worker
-            raise InputError(field, f"the workers at {address} cannot run offload ({type(err).__name__}: {err}); "
-                                    f"install the same offload on every worker") from None
-        compare_workers(process_report(), workers, field)
-        yield client.get_executor()
+            scheduler = client.run_on_scheduler(process_report)
+        except Exception as err:  # e.g. offload not installed on a worker or the scheduler
+            raise InputError(field, f"the cluster at {address} cannot run offload ({type(err).__name__}: {err}); "
+                                    f"install the same offload on the scheduler and every worker") from None
+        compare_workers(process_report(), workers, field, scheduler=scheduler)
+        yield client.get_executor(pure=False)  # every submission computed: no reuse by hashed inputs
     finally:
         client.close()
