@@ -1,4 +1,4 @@
-"""A Dask cluster by address (offload.cluster) and `offload run --scheduler`.
+"""A Dask cluster by address (offload.cluster) and the commands' `--scheduler` (run, rao, transfer).
 
 Bad addresses, unreachable schedulers, schedulers without workers and workers of other versions
 are refused with an InputError naming --scheduler, within seconds and before any computation. The
@@ -105,17 +105,39 @@ def test_tasks_run_in_the_worker_processes(dask_scheduler):
     assert os.getpid() not in pids
 
 
-def _offload(*args: str, timeout: float = 300) -> subprocess.CompletedProcess:
+def _offload(*args: str, cache=None, timeout: float = 300) -> subprocess.CompletedProcess:
+    env = {**os.environ, **({"OFFLOAD_CACHE": str(cache)} if cache is not None else {})}
     return subprocess.run([sys.executable, "-m", "offload.cli.main", *args], capture_output=True, text=True,
-                          timeout=timeout)
+                          timeout=timeout, env=env)
 
 
-def test_run_with_a_bad_scheduler_stops_before_any_computation(tmp_path):
+@pytest.mark.parametrize("command", [["run", str(SMALL_CASE), "--out", "OUT"],
+                                     ["rao", str(SMALL_CASE), "--vessel", "terminal", "--condition", "operating",
+                                      "--out", "OUT"],
+                                     ["transfer", str(SMALL_CASE), "--study", "tandem", "--out-prefix", "OUT"]])
+def test_a_bad_scheduler_stops_a_command_before_any_computation(command, tmp_path):
     out = tmp_path / "out"
-    proc = _offload("run", str(SMALL_CASE), "--out", str(out), "--scheduler", "localhost:8786", timeout=60)
+    proc = _offload(*[str(out) if a == "OUT" else a for a in command], "--scheduler", "localhost:8786",
+                    cache=tmp_path / "cache", timeout=120)
     assert proc.returncode == 2
     assert "--scheduler" in proc.stderr and "SCHEME://HOST:PORT" in proc.stderr
-    assert not out.exists()
+    assert not list(tmp_path.iterdir())  # no output, no cache: nothing was computed
+
+
+@pytest.mark.slow
+def test_rao_on_a_cluster_equals_the_local_rao(dask_scheduler, tmp_path):
+    from offload.case import load_case
+    from offload.seakeeping import vessel_raos
+
+    out = tmp_path / "rao.nc"
+    proc = _offload("rao", str(SMALL_CASE), "--vessel", "terminal", "--condition", "operating", "--out", str(out),
+                    "--scheduler", dask_scheduler, "--quiet", cache=tmp_path / "cache")
+    assert proc.returncode == 0, proc.stderr
+    assert len(list((tmp_path / "cache").rglob("omega_*.nc"))) == 3  # solved on the cluster, cached here
+    local = vessel_raos(load_case(SMALL_CASE), "terminal", ["operating"], use_cache=False, progress=False)
+    dask = read_dataset(out)
+    for v in ("rao", "added_mass", "radiation_damping", "excitation_force"):
+        np.testing.assert_array_equal(dask[v].values, local[v].values, err_msg=v)
 
 
 @pytest.mark.slow

@@ -34,6 +34,10 @@ vessel_option = click.option("--vessel", required=True, help="Vessel name in the
 condition_option = click.option("--condition", required=True, help="Loading condition of the vessel (e.g. solid, lng30).")
 fidelity_option = click.option("--fidelity", default=None,
                                help="Mesh fidelity: coarse | standard | thesis, or a panel size in m (default: the case's).")
+scheduler_option = click.option(
+    "--scheduler", default=None, metavar="tcp://HOST:PORT",
+    help="Solve the BEM frequencies on the Dask cluster of this scheduler (same results; the cache stays "
+         "on this machine; docs/cluster.md). Default: this machine, no cluster.")
 
 
 def parse_fidelity(value: str | None):

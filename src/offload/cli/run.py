@@ -4,15 +4,15 @@ from __future__ import annotations
 
 import click
 
+from offload.cli.common import scheduler_option
+
 
 @click.command()
 @click.argument("case", metavar="CASE")
 @click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Output folder.")
 @click.option("--fidelity", default=None, help="Override the case's mesh fidelity: coarse | standard | thesis.")
 @click.option("--quiet", is_flag=True, help="No progress bars.")
-@click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
-              help="Solve the BEM frequencies on the Dask cluster of this scheduler (same results and "
-                   "cache, kept here in OUT; docs/cluster.md). Default: this machine, no cluster.")
+@scheduler_option
 def run(case: str, out: str, fidelity: str | None, quiet: bool, scheduler: str | None) -> None:
     """Run the whole study of CASE (a bundled name such as mpls20, or a case file) into OUT:
     netCDF results per stage, summary.json and report/index.html. Interrupted runs resume."""

@@ -8,7 +8,7 @@ import click
 import numpy as np
 
 from offload.cli.common import (case_argument, condition_option, echo_json, fidelity_option, parse_fidelity,
-                                vessel_option)
+                                scheduler_option, vessel_option)
 from offload.errors import InputError
 
 
@@ -56,17 +56,21 @@ def _floats(values: tuple[str, ...], field: str) -> list[float] | None:
 @click.option("--heading", "headings", multiple=True, help="Wave heading in deg (repeat; default: the case's).")
 @fidelity_option
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def rao(case: str, vessel: str, conditions: tuple[str, ...], out: str, omega, headings, fidelity, quiet) -> None:
+@scheduler_option
+def rao(case: str, vessel: str, conditions: tuple[str, ...], out: str, omega, headings, fidelity, quiet,
+        scheduler) -> None:
     """Complex RAOs of a vessel in one or more loading conditions, written to netCDF (dims condition,
     omega [rad/s], wave_direction [rad], dof); e^{-i omega t}; m/m and rad/m."""
     from offload.case import load_case
+    from offload.cluster import cluster_executor
     from offload.netcdf import write_dataset
     from offload.seakeeping import vessel_raos
 
     c = load_case(case)
     w = _floats(omega, "--omega")
     b = _floats(headings, "--heading")
-    ds = vessel_raos(c, vessel, list(conditions), omega=w, headings=None if b is None else np.deg2rad(b),
-                     fidelity=parse_fidelity(fidelity), progress=not quiet)
+    with cluster_executor(scheduler) as executor:
+        ds = vessel_raos(c, vessel, list(conditions), omega=w, headings=None if b is None else np.deg2rad(b),
+                         fidelity=parse_fidelity(fidelity), progress=not quiet, executor=executor)
     write_dataset(ds, Path(out))
     click.echo(f"wrote {out}")

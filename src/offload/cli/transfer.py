@@ -7,7 +7,7 @@ from pathlib import Path
 import click
 import numpy as np
 
-from offload.cli.common import case_argument
+from offload.cli.common import case_argument, scheduler_option
 
 
 @click.command()
@@ -19,18 +19,21 @@ from offload.cli.common import case_argument
 @click.option("--omega", "omega", multiple=True, type=float, help="Frequency in rad/s (repeat; default: the case's).")
 @click.option("--heading", "headings", multiple=True, type=float, help="Heading in deg (repeat; default: the case's).")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def transfer(case: str, study: str, prefix: str, omega, headings, quiet: bool) -> None:
+@scheduler_option
+def transfer(case: str, study: str, prefix: str, omega, headings, quiet: bool, scheduler: str | None) -> None:
     """Coupled seakeeping of the vessels of one transfer study (SPEC S7, S8, S11): 6N x 6N BEM once
     per arrangement, RAOs for every condition of the sweep, relative motions (condition, heading,
     frequency, dof x y z roll pitch yaw), and the free-surface elevation along a gap if the study has
     one. Conventions: docs/conventions.md."""
     from offload.case import load_case
+    from offload.cluster import cluster_executor
     from offload.interaction import transfer_study
     from offload.netcdf import write_dataset
 
     c = load_case(case)
-    motions, relative = transfer_study(c, study, progress=not quiet, omega=list(omega) or None,
-                                       headings=np.deg2rad(headings) if headings else None)
+    with cluster_executor(scheduler) as executor:
+        motions, relative = transfer_study(c, study, progress=not quiet, omega=list(omega) or None,
+                                           headings=np.deg2rad(headings) if headings else None, executor=executor)
     write_dataset(motions, Path(f"{prefix}_motions.nc"))
     write_dataset(relative, Path(f"{prefix}_relative.nc"))
     click.echo(f"wrote {prefix}_motions.nc and {prefix}_relative.nc")
