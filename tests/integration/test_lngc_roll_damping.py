@@ -1,11 +1,11 @@
 """The LNGC's 30 % fresh-water roll damping from the decay-test ratio (SPEC S6, thesis eqs. 2.44-2.48).
 
-The thesis's decay test gave 2.7 % of critical; Table A.3 lists b_v,44 = 5.518e8 kg m^2/s. With our
-parametric hull the roll natural frequency of this condition differs from the model's (our GM with
-free surfaces is 0.42 m), so b_v differs; the test checks the chain (natural frequency found
-iteratively with the BEM and tank added inertia, b_c = 2 (m + a) omega_r, b_v = b_m - b_pot) and
-prints the comparison. Bounds: omega_r between 0.1 and 0.5 rad/s (a roll mode of a ship), and b_v
-within a factor 5 of Table A.3 (same physics, other hull lines).
+The thesis's decay test gave 2.7 % of critical; Table A.3 lists b_v,44 = 5.518e8 kg m^2/s. The test
+checks the chain (natural frequency found iteratively with the BEM and tank added inertia, b_c = 2
+(m + a) omega_r, b_v = b_m - b_pot) and prints the comparison. Our parametric hull's lines were chosen
+by the thesis's roll resonances (docs/geometry.md), so omega_r must land within 10 % of the thesis's
+0.32 rad/s hull roll (measured 0.313); b_v within a factor 2 of Table A.3 (measured 3.67e8: the
+same physics, other hull lines and potential damping).
 """
 
 from __future__ import annotations
@@ -49,9 +49,9 @@ def test_fw30_roll_viscous_damping_from_the_decay_ratio():
     print(f"fw30 roll: omega_r = {res.omega_r:.3f} rad/s (thesis hull resonance 0.32), b_c = {res.critical:.3e}, "
           f"b_m = {res.total:.3e}, b_pot = {res.potential:.3e}, b_v = {res.viscous:.3e} kg m^2/s "
           f"(Table A.3: 5.518e8)")
-    assert 0.1 < res.omega_r < 0.5
+    assert res.omega_r == pytest.approx(0.32, rel=0.10)
     assert res.total == pytest.approx(0.027 * 2 * (inertia + res.added_mass) * res.omega_r, rel=1e-9)
-    assert 5.518e8 / 5 < res.viscous < 5.518e8 * 5
+    assert 5.518e8 / 2 < res.viscous < 5.518e8 * 2
     # the case's damping_ratios take the same chain (offload.seakeeping.ratio_damping)
     ratio_case = replace(case, vessels={**case.vessels, "lngc": replace(case.vessel("lngc"), conditions={
         "fw30": replace(lc.condition, damping_ratios={"Roll": 0.027})})})
