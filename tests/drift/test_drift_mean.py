@@ -1,8 +1,12 @@
 """Mean drift: far field and near field vs WAMIT (floating cylinder), vs the MacCamy-Fuchs closed form
-(fixed bottom-mounted cylinder), vs Capytaine's own far-field routine, and the irregular-sea integral.
+(fixed bottom-mounted cylinder), the yaw moment of bodies off the origin, vs Capytaine's own
+far-field routine, and the irregular-sea integral.
 
 Meshes are built here (graded panels towards the waterline and the bottom corner, where the near
-field's waterline and velocity-squared terms are most sensitive).
+field's waterline and velocity-squared terms are most sensitive). Solves use the project's solver
+(`bem_solver`, Fortran Prony decomposition of the finite-depth Green function): Capytaine 3.0's
+default Python decomposition put the waterline term of the bottom-mounted cylinder 1.7 % low at
+ka = kh = 2 (docs/mooring.md).
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
+from offload.bem.solve import bem_solver
 from offload.drift.far_field import far_field_mean_drift
 from offload.drift.mean_drift import irregular_mean_drift, mean_drift_from_results, normalise_drift
 
@@ -57,6 +62,18 @@ def bottom_mounted_cylinder_mesh(a=1.0, h=1.0, nth=64, nz=8) -> cpt.Mesh:
     return cpt.Mesh(vertices=np.array(verts), faces=np.array(faces))
 
 
+def bottom_mounted_cylinder_lid(a=1.0, nth=64, nr=4, center=(0.0, 0.0), radius=0.75) -> cpt.Mesh:
+    """Lid (interior free surface at z = 0, normals down, ``radius`` x a, nr rings) of the
+    bottom-mounted cylinder, for Capytaine's irregular-frequency removal: without it the interior
+    mode J0(k r) cosh k(z + h) (J0(ka) = 0, ka = 2.405 at any depth) spoils the near field around
+    ka = 2. The lid stops short of the wall, as Capytaine's ``generate_lid`` keeps lids inside the
+    waterline (which cannot mesh this body: it has no bottom to cover): the source density of a lid
+    is singular at its rim, and a rim on the waterline spoils the hull velocities next to it
+    (measured at ka = 3 on 512 wall panels: near field +0.8 % with the rim at 0.75 a, +2.4 % at
+    0.875 a, +5 % at a). The annulus left open has its own interior modes only far above ka = 4."""
+    return cpt.mesh_disk(radius=radius * a, center=(*center, 0.0), normal=(0, 0, -1), resolution=(nr, nth))
+
+
 def _wamit_drift(test: str, period: float, heading: str, method: str, i: int) -> float:
     with open(VALIDATION / f"wamit_{test}_mean_drift.csv") as fh:
         rows = csv.DictReader(line for line in fh if not line.startswith("#"))
@@ -75,14 +92,16 @@ def _maccamy_fuchs(ka: float, kh: float) -> float:
     raise KeyError((ka, kh))
 
 
-def _solve_floating(mesh, periods, headings, rho=1.0, g=WAMIT_G):
-    body = cpt.FloatingBody(mesh=mesh, lid_mesh=mesh.generate_lid(), center_of_mass=(0, 0, 0),
-                            dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)))
+def _solve_floating(mesh, periods, headings, rho=1.0, g=WAMIT_G, center=(0.0, 0.0)):
+    # the lid generated before the shift: generate_lid's grid depends on the mesh's position
+    lid = mesh.generate_lid().translated((*center, 0.0))
+    body = cpt.FloatingBody(mesh=mesh.translated((*center, 0.0)), lid_mesh=lid, center_of_mass=(*center, 0),
+                            dofs=cpt.rigid_body_dofs(rotation_center=(*center, 0)))
     mass = rho * body.volume
     # WAMIT .frc of tests 02/12: mass rho V, VCG = 0, radii of gyration 1 -> I = m * 1^2
     body.inertia_matrix = body.add_dofs_labels_to_matrix(np.diag([mass] * 6))
     body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=rho, g=g)
-    solver = cpt.BEMSolver()
+    solver = bem_solver()
     res = []
     for T in periods:
         w = 2 * np.pi / T
@@ -156,14 +175,14 @@ def test_floating_cylinder_far_and_near_field_agree_and_respect_axisymmetry(floa
     assert np.all(np.abs(dr["far_field_yaw"]) < 2e-3 * np.abs(dr["far_field_surge"].max()))
 
 
-def _fixed_drift(h, kas, nth, nz, near=True, g=9.81, rho=1000.0):
-    mesh = bottom_mounted_cylinder_mesh(1.0, h, nth, nz)
-    body = cpt.FloatingBody(mesh=mesh, dofs={})
-    solver = cpt.BEMSolver()
+def _fixed_drift(h, kas, nth, nz, nr=4, near=True, g=9.81, rho=1000.0, heading=0.0, center=(0.0, 0.0)):
+    mesh = bottom_mounted_cylinder_mesh(1.0, h, nth, nz).translated((*center, 0.0))
+    body = cpt.FloatingBody(mesh=mesh, lid_mesh=bottom_mounted_cylinder_lid(1.0, nth, nr, center), dofs={})
+    solver = bem_solver()
     res = []
     for ka in kas:
         w = np.sqrt(g * ka * np.tanh(ka * h))
-        res.append(solver.solve(cpt.DiffractionProblem(body=body, wave_direction=0.0, omega=w, water_depth=h,
+        res.append(solver.solve(cpt.DiffractionProblem(body=body, wave_direction=heading, omega=w, water_depth=h,
                                                        rho=rho, g=g), keep_details=True))
     dr = mean_drift_from_results(solver, res, None, near_field=near)
     return normalise_drift(dr, 1.0, rho, g)
@@ -172,22 +191,75 @@ def _fixed_drift(h, kas, nth, nz, near=True, g=9.81, rho=1000.0):
 @pytest.mark.slow
 def test_bottom_mounted_cylinder_vs_maccamy_fuchs_depth_equal_radius():
     # h = a: rows (ka, kh) = (1, 1), (2, 2), (3, 3) of the closed-form table; 2 % (issue's acceptance).
-    # Measured: far field +1.7 / +1.0 / +0.0 %, near field +0.7 / -6.5 / +1.4 %: the near field misses
-    # at ka = 2 on this and on a finer mesh (-5.7 % at 1,200 panels), see docs/mooring.md
+    # Measured on 512 wall + 256 lid panels: far +1.8 / +0.9 / +0.3 %, near +1.2 / +0.2 / +0.2 %
+    # (near at ka = 2 was -6.5 % before the lid, the Fortran Prony decomposition and the off-hull
+    # velocities; convergence table in docs/mooring.md)
     dr = _fixed_drift(1.0, (1.0, 2.0, 3.0), 64, 8)
     for i, ka in enumerate((1.0, 2.0, 3.0)):
         ref = _maccamy_fuchs(ka, ka)
         assert float(dr["far_field_surge"][i, 0]) == pytest.approx(ref, rel=0.02), ka
-        if ka != 2.0:
-            assert float(dr["near_field_surge"][i, 0]) == pytest.approx(ref, rel=0.02), ka
+        assert float(dr["near_field_surge"][i, 0]) == pytest.approx(ref, rel=0.02), ka
 
 
-def test_bottom_mounted_cylinder_vs_maccamy_fuchs_depth_twice_radius():
-    # h = 2a, ka = 1 (kh = 2): measured far +1.7 %, near -0.03 % on 1,024 panels; 2 % bound
-    dr = _fixed_drift(2.0, (1.0,), 64, 16)
-    ref = _maccamy_fuchs(1.0, 2.0)
-    assert float(dr["far_field_surge"][0, 0]) == pytest.approx(ref, rel=0.02)
-    assert float(dr["near_field_surge"][0, 0]) == pytest.approx(ref, rel=0.02)
+@pytest.mark.slow
+@pytest.mark.parametrize("kh", [1.0, 2.0, 3.0])
+def test_bottom_mounted_cylinder_vs_maccamy_fuchs_other_depths(kh):
+    # the remaining finite-depth rows with ka = 1, 2, 3 (h = kh / k from a/3 to 3a; deep water
+    # cannot be meshed: the cylinder must reach the sea bed); 2 % (issue's acceptance).
+    # Measured: see docs/mooring.md
+    kas = [ka for ka in (1.0, 2.0, 3.0) if ka != kh]
+    for ka in kas:
+        dr = _fixed_drift(kh / ka, (ka,), 64, 8)
+        ref = _maccamy_fuchs(ka, kh)
+        assert float(dr["far_field_surge"][0, 0]) == pytest.approx(ref, rel=0.02), ka
+        assert float(dr["near_field_surge"][0, 0]) == pytest.approx(ref, rel=0.02), ka
+
+
+def test_fixed_cylinder_yaw_moment_off_the_origin():
+    # a cylinder on the sea bed with its axis at (x0, y0), waves at 30 deg: about its own axis the
+    # mean yaw moment vanishes (axisymmetry), so about the origin Mz = x0 Fy - y0 Fx exactly, for
+    # each method with its own forces; the near-field yaw from the waterline and velocity-squared
+    # terms with arms r x n, the far field's from the Kochin function's angular derivative.
+    x0, y0, beta = 1.5, -0.8, np.pi / 6
+    dr = _fixed_drift(1.0, (1.5,), 32, 4, heading=beta, center=(x0, y0)).isel(omega=0, wave_direction=0)
+    centred = _fixed_drift(1.0, (1.5,), 32, 4, heading=beta).isel(omega=0, wave_direction=0)
+    for m in ("near_field", "far_field"):
+        fx, fy, mz = (float(dr[f"{m}_{c}"]) for c in ("surge", "sway", "yaw"))
+        scale = np.hypot(fx, fy) * np.hypot(x0, y0)
+        # measured residuals 1e-17 (near: each flat panel's normal passes through the axis, and the
+        # waterline arms cancel at shared vertices) and 1e-8 (far: spectral derivative); 1e-6
+        assert mz == pytest.approx(x0 * fy - y0 * fx, abs=1e-6 * scale), m
+        assert abs(float(centred[f"{m}_yaw"])) < 1e-6 * scale, m
+        # translation does not change the forces (Green function and incident-wave invariance)
+        assert fx == pytest.approx(float(centred[f"{m}_surge"]), rel=1e-6), m
+    # the two methods' yaw moments agree as their forces do (measured 0.9 % on this coarse mesh; 2 %)
+    assert float(dr["near_field_yaw"]) == pytest.approx(float(dr["far_field_yaw"]), rel=0.02)
+
+
+@pytest.mark.slow
+def test_floating_cylinder_yaw_moment_off_the_origin():
+    # the WAMIT cylinder (R = 1, T = 0.5), free in 6 dofs about its own axis at (x0, y0), waves at
+    # 30 deg: every near-field term (including the first-order pressure at the displaced hull and the
+    # rotated first-order force and moment, taken about the rotation centre) and the far field with
+    # the radiated waves must give Mz = x0 Fy - y0 Fx about the origin, and the centred body none.
+    x0, y0, beta, T = 1.0, 0.6, np.pi / 6, 1.6
+    mesh = floating_cylinder_mesh(nth=32, nz=6, nr=6)
+    out = []
+    for center in ((x0, y0), (0.0, 0.0)):
+        solver, res, rao = _solve_floating(mesh, (T,), (beta,), center=center)
+        out.append(mean_drift_from_results(solver, res, rao).isel(omega=0, wave_direction=0))
+    dr, centred = out
+    for m in ("near_field", "far_field"):
+        fx, fy, mz = (float(dr[f"{m}_{c}"]) for c in ("surge", "sway", "yaw"))
+        scale = np.hypot(fx, fy) * np.hypot(x0, y0)
+        # measured residuals 5e-8 (near) and 1e-5 (far: angular quadrature of the radiated waves'
+        # Kochin functions, whose phase turns with k r0); 1e-4
+        assert mz == pytest.approx(x0 * fy - y0 * fx, abs=1e-4 * scale), m
+        assert abs(float(centred[f"{m}_yaw"])) < 1e-4 * scale, m
+        assert fx == pytest.approx(float(centred[f"{m}_surge"]), rel=1e-4), m
+    # near vs far: measured 3.4 % (Fx) and 1.1 % (Mz) on this coarse mesh; the 5 % of the floating
+    # cylinder's other tests
+    assert float(dr["near_field_yaw"]) == pytest.approx(float(dr["far_field_yaw"]), rel=0.05)
 
 
 def test_far_field_equals_capytaine_routine_in_deep_water():

@@ -39,14 +39,15 @@ def mean_drift_from_results(solver, results: Sequence, rao: xr.DataArray | None 
     Returns:
         Dataset over (omega, wave_direction) with ``far_field_surge``, ``far_field_sway`` [N/m^2],
         ``far_field_yaw`` [N m/m^2] and, with ``near_field``, ``near_field_surge``,
-        ``near_field_sway`` [N/m^2].
+        ``near_field_sway`` [N/m^2] and ``near_field_yaw`` [N m/m^2]; yaw moments about the origin
+        of the global axes.
     """
     rad, dif = split_results(results, rao)
     ff = far_field_mean_drift(list(rad if rao is not None else []) + list(dif), rao)
     out = xr.Dataset({f"far_field_{c}": ff[f"drift_force_{c}"] for c in ("surge", "sway", "yaw")})
     if not near_field:
         return out
-    nf = np.full((ff.sizes["omega"], ff.sizes["wave_direction"], 2), np.nan)
+    nf = np.full((ff.sizes["omega"], ff.sizes["wave_direction"], 3), np.nan)
     omegas, betas = ff["omega"].values, ff["wave_direction"].values
     for d in dif:
         i = int(np.argmin(np.abs(omegas - d.omega)))
@@ -57,8 +58,8 @@ def mean_drift_from_results(solver, results: Sequence, rao: xr.DataArray | None 
             x = rao.sel(omega=d.omega, wave_direction=d.wave_direction, method="nearest")
             motion = {str(dof): complex(x.sel(radiating_dof=dof)) for dof in x["radiating_dof"].values}
         nf[i, j] = near_field_mean_drift(solver, d, rads, motion, rotation_center)
-    out["near_field_surge"] = (("omega", "wave_direction"), nf[..., 0])
-    out["near_field_sway"] = (("omega", "wave_direction"), nf[..., 1])
+    for k, c in enumerate(("surge", "sway", "yaw")):
+        out[f"near_field_{c}"] = (("omega", "wave_direction"), nf[..., k])
     return out
 
 

@@ -1,4 +1,5 @@
-"""Mean wave drift force by direct (near-field) pressure integration, from solved Capytaine problems.
+"""Mean wave drift force and yaw moment by direct (near-field) pressure integration, from solved
+Capytaine problems.
 
 Pinkster's method (Pinkster 1980, *Low frequency second order wave exciting forces on floating
 structures*, PhD thesis TU Delft, eq. 4.36; Faltinsen 1990, *Sea Loads on Ships and Offshore
@@ -16,12 +17,22 @@ all on the mean wetted surface S0 with the normal n pointing out of the body int
 elevation (i omega / g) phi minus the body's vertical displacement at the waterline,
 X = xi + alpha x (r - r0) the first-order displacement of a hull point, alpha the rotation
 amplitudes and F^(1) the first-order fluid force in the inertial frame (pressure force on S0 plus the
-tilt of the buoyancy, alpha x rho g V e_z). For a fixed body only terms 1 and 2 remain.
+tilt of the buoyancy, alpha x F_hs, F_hs = rho g V e_z). For a fixed body only terms 1 and 2 remain.
+
+The mean yaw moment about the rotation centre r0 takes the same terms with n replaced by
+(r - r0) x n in 1-3 (Pinkster 1980, eq. 4.37), and in 4 the moment's first-order geometric change
+on the moving hull, (1/2) Re{alpha x conj(M^(1)) + xi x conj(F^(1))}, with M^(1) the first-order
+moment about r0 in the inertial frame: the pressure moment on S0 plus xi x F_hs + alpha x M_hs,
+M_hs = rho g iint z (r - r0) x n dS the hydrostatic moment (the expansion of
+-iint_{S(t)} p (r - r0) x n dS with r = r_b + X, n(t) = n + alpha x n, to second order). The moment
+is reported about the origin of the global axes, M_O = M_r0 + (r0 x F)_z, like the far field's.
 
 The waterline term assumes a wall-sided hull at the waterline (it uses the horizontal part of the
 panel normals). Velocities on the hull: tangential part from Capytaine's source distribution at the
 panel centres, normal part replaced by the exact body boundary condition (0 for the diffraction flow,
--i omega n_j per unit motion for radiation).
+-i omega n_j per unit motion for radiation). (Evaluating the tangential part off the hull and
+extrapolating to the wall was tried: better on the wall-sided bottom-mounted cylinder, but 17 % off
+at the floating cylinder's heave resonance, where the flow round the bilge corner is singular.)
 """
 
 from __future__ import annotations
@@ -67,10 +78,17 @@ def _body_displacement(points: np.ndarray, motion: dict[str, complex], r0: np.nd
     return xi[None, :] + np.cross(al[None, :], points - r0[None, :])
 
 
+def _moment_arm(points: np.ndarray, normals: np.ndarray, r0: np.ndarray) -> np.ndarray:
+    """z component of (r - r0) x n [m] for points r with (horizontal parts of) normals n."""
+    d = points - r0[None, :]
+    return d[:, 0] * normals[:, 1] - d[:, 1] * normals[:, 0]
+
+
 def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion: dict[str, complex] | None = None,
                           rotation_center=None, return_terms: bool = False):
-    """Mean horizontal drift force (Fx, Fy) [N per m^2 of wave amplitude] on one body in one regular
-    wave, by Pinkster's near-field pressure integration (terms in the module docstring).
+    """Mean drift (Fx [N/m^2], Fy [N/m^2], Mz [N m/m^2]) per unit wave amplitude squared on one body
+    in one regular wave, by Pinkster's near-field pressure integration (terms in the module
+    docstring); Mz about the origin of the global axes (as the far field's).
 
     Args:
         solver: the ``capytaine.BEMSolver`` that solved the problems (its engine evaluates the flow).
@@ -81,7 +99,8 @@ def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion:
             (e^{-i omega t}, phases relative to the incident wave at the origin); None = fixed body.
         rotation_center: point about which the rotations are defined [m]; default the body's
             ``rotation_center`` (Capytaine's rigid-body dofs), else the origin.
-        return_terms: also return the four terms as a (4, 2) array.
+        return_terms: also return the four terms as a (4, 3) array (Mz about the origin, the
+            transfer r0 x F counted with each term).
     """
     motion = dict(motion or {})
     body = diffraction.problem.body
@@ -122,8 +141,8 @@ def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion:
         return vel, np.asarray(result.potential)[mask], S_wl @ result.sources
 
     v, phi_hull, phi_wl = flow(diffraction)
-    v = v + airy_waves_velocity(c, pb)
-    v -= np.sum(v * n, axis=1)[:, None] * n  # incident + diffraction: no flow through the hull
+    v_inc = airy_waves_velocity(c, pb)
+    v = v + v_inc - np.sum(v_inc * n, axis=1)[:, None] * n  # incident + diffraction: no flow through the hull
     phi_hull = phi_hull + airy_waves_potential(c, pb)
     phi_wl = phi_wl + airy_waves_potential(wl_pts, pb)
     for dof, amp in moving:
@@ -132,23 +151,39 @@ def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion:
     X = _body_displacement(c, motion, r0)
     v = v + np.sum(-1j * omega * X * n, axis=1)[:, None] * n  # normal velocity = that of the hull
 
-    # 1. relative wave elevation along the waterline (Simpson's rule on each edge)
+    def on_hull(q):
+        """(Fx, Fy, Mz about r0) of iint q n dS for a scalar q per panel."""
+        qa = q * A
+        return np.array([qa @ n[:, 0], qa @ n[:, 1], qa @ _moment_arm(c, n, r0)])
+
+    # 1. relative wave elevation along the waterline (Simpson's rule on each edge; the moment arm
+    # varies along the edge, so it goes into the integrand at each Simpson point)
     zr = 1j * omega / g * phi_wl - _body_displacement(wl_pts, motion, r0)[:, 2]
-    zs, zm, ze = np.split(np.abs(zr) ** 2, 3)
-    term1 = -0.25 * rho * g * (((zs + 4 * zm + ze) / 6 * length)[:, None] * nw).sum(axis=0)
+    q = np.abs(zr) ** 2 * np.tile(length, 3) / 6
+    arm = _moment_arm(wl_pts, np.tile(nw, (3, 1)), r0)
+    w = np.concatenate([np.ones_like(length), 4 * np.ones_like(length), np.ones_like(length)])
+    q_edge = np.sum(np.split(w * q, 3), axis=0)
+    term1 = -0.25 * rho * g * np.array([q_edge @ nw[:, 0], q_edge @ nw[:, 1], np.sum(w * q * arm)])
     # 2. velocity squared
-    term2 = 0.25 * rho * ((np.sum(np.abs(v) ** 2, axis=1) * A)[:, None] * n[:, :2]).sum(axis=0)
+    term2 = 0.25 * rho * on_hull(np.sum(np.abs(v) ** 2, axis=1))
     # 3. first-order pressure gradient times the displacement of the hull point
-    term3 = 0.5 * rho * ((np.real(1j * omega * np.sum(X * np.conj(v), axis=1)) * A)[:, None] * n[:, :2]).sum(axis=0)
-    # 4. rotation of the first-order force; F^(1) in the inertial frame: pressure force on S0
-    # (dynamic + hydrostatic change at the displaced point) plus the tilt of the buoyancy
+    term3 = 0.5 * rho * on_hull(np.real(1j * omega * np.sum(X * np.conj(v), axis=1)))
+    # 4. rotation (and, for the moment, translation) of the first-order load; F^(1), M^(1) in the
+    # inertial frame: pressure load on S0 (dynamic + hydrostatic change at the displaced point) plus
+    # the hydrostatic load carried with the moving hull
+    xi = np.array([motion.get(d, 0.0) for d in _TRANSLATIONS], dtype=complex)
     al = np.array([motion.get(d, 0.0) for d in _ROTATIONS], dtype=complex)
     p1 = 1j * omega * rho * phi_hull - rho * g * X[:, 2]
-    F1_s0 = -(p1 * A) @ n
-    volume = float(np.sum(c[:, 2] * n[:, 2] * A))  # divergence theorem; the waterplane adds 0
-    F1 = F1_s0 + np.cross(al, np.array([0.0, 0.0, rho * g * volume]))
-    term4 = 0.5 * np.real(np.cross(al, np.conj(F1)))[:2]
-    total = term1 + term2 + term3 + term4
+    arms = np.cross(c - r0[None, :], n)
+    F_hs = np.array([0.0, 0.0, rho * g * float(np.sum(c[:, 2] * n[:, 2] * A))])  # divergence theorem
+    M_hs = rho * g * ((c[:, 2] * A) @ arms)  # the waterplane (z = 0) adds nothing to either
+    F1 = -(p1 * A) @ n + np.cross(al, F_hs)
+    M1 = -(p1 * A) @ arms + np.cross(xi, F_hs) + np.cross(al, M_hs)
+    term4 = np.array([*(0.5 * np.real(np.cross(al, np.conj(F1)))[:2]),
+                      0.5 * np.real(np.cross(al, np.conj(M1)) + np.cross(xi, np.conj(F1)))[2]])
+    terms = np.array([term1, term2, term3, term4])
+    terms[:, 2] += r0[0] * terms[:, 1] - r0[1] * terms[:, 0]  # about the origin: M_O = M_r0 + (r0 x F)_z
+    total = terms.sum(axis=0)
     if return_terms:
-        return total, np.array([term1, term2, term3, term4])
+        return total, terms
     return total
