@@ -70,7 +70,7 @@ def bottom_mounted_cylinder_lid(a=1.0, nth=64, nr=4, center=(0.0, 0.0), radius=0
     waterline (which cannot mesh this body: it has no bottom to cover): the source density of a lid
     is singular at its rim, and a rim on the waterline spoils the hull velocities next to it
     (measured at ka = 3 on 512 wall panels: near field +0.8 % with the rim at 0.75 a, +2.4 % at
-    0.875 a, +5 % at a). The annulus left open has its own interior modes only far above ka = 4."""
+    0.875 a, +5 % at a). A ka scan on 512 panels is smooth through ka = 2.405 and 3.832 (J1)."""
     return cpt.mesh_disk(radius=radius * a, center=(*center, 0.0), normal=(0, 0, -1), resolution=(nr, nth))
 
 
@@ -191,7 +191,7 @@ def _fixed_drift(h, kas, nth, nz, nr=4, near=True, g=9.81, rho=1000.0, heading=0
 @pytest.mark.slow
 def test_bottom_mounted_cylinder_vs_maccamy_fuchs_depth_equal_radius():
     # h = a: rows (ka, kh) = (1, 1), (2, 2), (3, 3) of the closed-form table; 2 % (issue's acceptance).
-    # Measured on 512 wall + 256 lid panels: far +1.8 / +0.9 / +0.3 %, near +1.2 / +0.2 / +0.2 %
+    # Measured on 512 wall + 256 lid panels: far +1.8 / +0.9 / +0.3 %, near +1.1 / +0.5 / +0.8 %
     # (near at ka = 2 was -6.5 % before the lid, the Fortran Prony decomposition and the off-hull
     # velocities; convergence table in docs/mooring.md)
     dr = _fixed_drift(1.0, (1.0, 2.0, 3.0), 64, 8)
@@ -205,14 +205,26 @@ def test_bottom_mounted_cylinder_vs_maccamy_fuchs_depth_equal_radius():
 @pytest.mark.parametrize("kh", [1.0, 2.0, 3.0])
 def test_bottom_mounted_cylinder_vs_maccamy_fuchs_other_depths(kh):
     # the remaining finite-depth rows with ka = 1, 2, 3 (h = kh / k from a/3 to 3a; deep water
-    # cannot be meshed: the cylinder must reach the sea bed); 2 % (issue's acceptance).
-    # Measured: see docs/mooring.md
+    # cannot be meshed: the cylinder must reach the sea bed); 2 % (issue's acceptance). Measured far /
+    # near: (ka, kh) = (1, 2) +1.2 / +1.2 %, (1, 3) +0.4 / +1.3 %, (2, 1) +1.4 / +0.7 %, (2, 3) +0.3 /
+    # +0.8 %, (3, 1) +1.2 / +0.5 %, (3, 2) +0.8 / +0.4 %
     kas = [ka for ka in (1.0, 2.0, 3.0) if ka != kh]
     for ka in kas:
         dr = _fixed_drift(kh / ka, (ka,), 64, 8)
         ref = _maccamy_fuchs(ka, kh)
         assert float(dr["far_field_surge"][0, 0]) == pytest.approx(ref, rel=0.02), ka
         assert float(dr["near_field_surge"][0, 0]) == pytest.approx(ref, rel=0.02), ka
+
+
+def _assert_yaw_is_force_transfer(dr, centred, x0, y0, tol):
+    """Body axisymmetric about (x0, y0): for each method Mz = x0 Fy - y0 Fx about the origin, no yaw
+    when centred, and the same forces (translation invariance), to ``tol`` of |F| r0."""
+    for m in ("near_field", "far_field"):
+        fx, fy, mz = (float(dr[f"{m}_{c}"]) for c in ("surge", "sway", "yaw"))
+        scale = np.hypot(fx, fy) * np.hypot(x0, y0)
+        assert mz == pytest.approx(x0 * fy - y0 * fx, abs=tol * scale), m
+        assert abs(float(centred[f"{m}_yaw"])) < tol * scale, m
+        assert fx == pytest.approx(float(centred[f"{m}_surge"]), rel=tol), m
 
 
 def test_fixed_cylinder_yaw_moment_off_the_origin():
@@ -223,17 +235,34 @@ def test_fixed_cylinder_yaw_moment_off_the_origin():
     x0, y0, beta = 1.5, -0.8, np.pi / 6
     dr = _fixed_drift(1.0, (1.5,), 32, 4, heading=beta, center=(x0, y0)).isel(omega=0, wave_direction=0)
     centred = _fixed_drift(1.0, (1.5,), 32, 4, heading=beta).isel(omega=0, wave_direction=0)
-    for m in ("near_field", "far_field"):
-        fx, fy, mz = (float(dr[f"{m}_{c}"]) for c in ("surge", "sway", "yaw"))
-        scale = np.hypot(fx, fy) * np.hypot(x0, y0)
-        # measured residuals 1e-17 (near: each flat panel's normal passes through the axis, and the
-        # waterline arms cancel at shared vertices) and 1e-8 (far: spectral derivative); 1e-6
-        assert mz == pytest.approx(x0 * fy - y0 * fx, abs=1e-6 * scale), m
-        assert abs(float(centred[f"{m}_yaw"])) < 1e-6 * scale, m
-        # translation does not change the forces (Green function and incident-wave invariance)
-        assert fx == pytest.approx(float(centred[f"{m}_surge"]), rel=1e-6), m
+    # measured residuals 1e-17 (near: each flat panel's normal passes through the axis, and the
+    # waterline arms cancel at shared vertices), 1e-8 (far: spectral derivative), forces 5e-10; 1e-6
+    _assert_yaw_is_force_transfer(dr, centred, x0, y0, 1e-6)
     # the two methods' yaw moments agree as their forces do (measured 0.9 % on this coarse mesh; 2 %)
     assert float(dr["near_field_yaw"]) == pytest.approx(float(dr["far_field_yaw"]), rel=0.02)
+
+
+def _stretched_y(mesh: cpt.Mesh, factor: float) -> cpt.Mesh:
+    return cpt.Mesh(vertices=mesh.vertices * np.array([1.0, factor, 1.0]), faces=mesh.faces)
+
+
+@pytest.mark.slow
+def test_elliptic_cylinder_yaw_moment_far_vs_near():
+    # a bottom-mounted elliptic cylinder (semi-axes a = 1, b = 0.5, h = a) at 30 and 60 deg carries
+    # its own mean yaw moment (no symmetry cancels it): far field (Kochin derivative) and near field
+    # (r x n arms) are independent evaluations of it. Measured near vs far: 3.4 / 5.5 % on 128 wall
+    # panels, 2.0 / 3.0 % on 512 (the near field converges about as 1/N_theta); 5 % bound.
+    nth, nz, h, ka, g, rho = 64, 8, 1.0, 1.5, 9.81, 1000.0
+    body = cpt.FloatingBody(mesh=_stretched_y(bottom_mounted_cylinder_mesh(1.0, h, nth, nz), 0.5),
+                            lid_mesh=_stretched_y(bottom_mounted_cylinder_lid(1.0, nth), 0.5), dofs={})
+    solver = bem_solver()
+    w = np.sqrt(g * ka * np.tanh(ka * h))
+    res = [solver.solve(cpt.DiffractionProblem(body=body, wave_direction=b, omega=w, water_depth=h, rho=rho, g=g),
+                        keep_details=True) for b in (np.pi / 6, np.pi / 3)]
+    dr = normalise_drift(mean_drift_from_results(solver, res), 1.0, rho, g)  # yaw / (rho g A^2 a^2), a = 1
+    far, near = dr["far_field_yaw"].values.ravel(), dr["near_field_yaw"].values.ravel()
+    assert np.all(np.abs(far) > 0.1)  # a real moment, not a symmetric zero (measured -0.18, -0.15)
+    np.testing.assert_allclose(near, far, rtol=0.05)
 
 
 @pytest.mark.slow
@@ -249,14 +278,9 @@ def test_floating_cylinder_yaw_moment_off_the_origin():
         solver, res, rao = _solve_floating(mesh, (T,), (beta,), center=center)
         out.append(mean_drift_from_results(solver, res, rao).isel(omega=0, wave_direction=0))
     dr, centred = out
-    for m in ("near_field", "far_field"):
-        fx, fy, mz = (float(dr[f"{m}_{c}"]) for c in ("surge", "sway", "yaw"))
-        scale = np.hypot(fx, fy) * np.hypot(x0, y0)
-        # measured residuals 5e-8 (near) and 1e-5 (far: angular quadrature of the radiated waves'
-        # Kochin functions, whose phase turns with k r0); 1e-4
-        assert mz == pytest.approx(x0 * fy - y0 * fx, abs=1e-4 * scale), m
-        assert abs(float(centred[f"{m}_yaw"])) < 1e-4 * scale, m
-        assert fx == pytest.approx(float(centred[f"{m}_surge"]), rel=1e-4), m
+    # measured residuals 5e-8 (near) and 1e-5 (far: angular quadrature of the radiated waves'
+    # Kochin functions, whose phase turns with k r0), forces 1e-15 (the lid is shifted with the hull); 1e-4
+    _assert_yaw_is_force_transfer(dr, centred, x0, y0, 1e-4)
     # near vs far: measured 3.4 % (Fx) and 1.1 % (Mz) on this coarse mesh; the 5 % of the floating
     # cylinder's other tests
     assert float(dr["near_field_yaw"]) == pytest.approx(float(dr["far_field_yaw"]), rel=0.05)

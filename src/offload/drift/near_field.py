@@ -79,7 +79,7 @@ def _body_displacement(points: np.ndarray, motion: dict[str, complex], r0: np.nd
 
 
 def _moment_arm(points: np.ndarray, normals: np.ndarray, r0: np.ndarray) -> np.ndarray:
-    """z component of (r - r0) x n [m] for points r with (horizontal parts of) normals n."""
+    """z component of (r - r0) x n [m] for points r (n, 3) and horizontal normals n (n, 2)."""
     d = points - r0[None, :]
     return d[:, 0] * normals[:, 1] - d[:, 1] * normals[:, 0]
 
@@ -151,19 +151,21 @@ def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion:
     X = _body_displacement(c, motion, r0)
     v = v + np.sum(-1j * omega * X * n, axis=1)[:, None] * n  # normal velocity = that of the hull
 
+    arms = np.cross(c - r0[None, :], n)
+
     def on_hull(q):
         """(Fx, Fy, Mz about r0) of iint q n dS for a scalar q per panel."""
         qa = q * A
-        return np.array([qa @ n[:, 0], qa @ n[:, 1], qa @ _moment_arm(c, n, r0)])
+        return np.array([qa @ n[:, 0], qa @ n[:, 1], qa @ arms[:, 2]])
 
     # 1. relative wave elevation along the waterline (Simpson's rule on each edge; the moment arm
     # varies along the edge, so it goes into the integrand at each Simpson point)
     zr = 1j * omega / g * phi_wl - _body_displacement(wl_pts, motion, r0)[:, 2]
-    q = np.abs(zr) ** 2 * np.tile(length, 3) / 6
-    arm = _moment_arm(wl_pts, np.tile(nw, (3, 1)), r0)
-    w = np.concatenate([np.ones_like(length), 4 * np.ones_like(length), np.ones_like(length)])
-    q_edge = np.sum(np.split(w * q, 3), axis=0)
-    term1 = -0.25 * rho * g * np.array([q_edge @ nw[:, 0], q_edge @ nw[:, 1], np.sum(w * q * arm)])
+    zs, zm, ze = np.split(np.abs(zr) ** 2, 3)
+    a_s, a_m, a_e = np.split(_moment_arm(wl_pts, np.tile(nw, (3, 1)), r0), 3)
+    q_edge = (zs + 4 * zm + ze) / 6 * length
+    m_edge = (zs * a_s + 4 * zm * a_m + ze * a_e) / 6 * length
+    term1 = -0.25 * rho * g * np.array([q_edge @ nw[:, 0], q_edge @ nw[:, 1], m_edge.sum()])
     # 2. velocity squared
     term2 = 0.25 * rho * on_hull(np.sum(np.abs(v) ** 2, axis=1))
     # 3. first-order pressure gradient times the displacement of the hull point
@@ -174,7 +176,6 @@ def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion:
     xi = np.array([motion.get(d, 0.0) for d in _TRANSLATIONS], dtype=complex)
     al = np.array([motion.get(d, 0.0) for d in _ROTATIONS], dtype=complex)
     p1 = 1j * omega * rho * phi_hull - rho * g * X[:, 2]
-    arms = np.cross(c - r0[None, :], n)
     F_hs = np.array([0.0, 0.0, rho * g * float(np.sum(c[:, 2] * n[:, 2] * A))])  # divergence theorem
     M_hs = rho * g * ((c[:, 2] * A) @ arms)  # the waterplane (z = 0) adds nothing to either
     F1 = -(p1 * A) @ n + np.cross(al, F_hs)
