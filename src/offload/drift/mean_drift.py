@@ -40,7 +40,8 @@ def mean_drift_from_results(solver, results: Sequence, rao: xr.DataArray | None 
         Dataset over (omega, wave_direction) with ``far_field_surge``, ``far_field_sway`` [N/m^2],
         ``far_field_yaw`` [N m/m^2] and, with ``near_field``, ``near_field_surge``,
         ``near_field_sway`` [N/m^2] and ``near_field_yaw`` [N m/m^2]; yaw moments about the origin
-        of the global axes.
+        of the global axes (for a moving body prefer the far-field yaw, see
+        :mod:`offload.drift.near_field`).
     """
     rad, dif = split_results(results, rao)
     ff = far_field_mean_drift(list(rad if rao is not None else []) + list(dif), rao)

@@ -20,12 +20,15 @@ amplitudes and F^(1) the first-order fluid force in the inertial frame (pressure
 tilt of the buoyancy, alpha x F_hs, F_hs = rho g V e_z). For a fixed body only terms 1 and 2 remain.
 
 The mean yaw moment about the rotation centre r0 takes the same terms with n replaced by
-(r - r0) x n in 1-3 (Pinkster 1980, eq. 4.37), and in 4 the moment's first-order geometric change
-on the moving hull, (1/2) Re{alpha x conj(M^(1)) + xi x conj(F^(1))}, with M^(1) the first-order
-moment about r0 in the inertial frame: the pressure moment on S0 plus xi x F_hs + alpha x M_hs,
-M_hs = rho g iint z (r - r0) x n dS the hydrostatic moment (the expansion of
--iint_{S(t)} p (r - r0) x n dS with r = r_b + X, n(t) = n + alpha x n, to second order). The moment
-is reported about the origin of the global axes, M_O = M_r0 + (r0 x F)_z, like the far field's.
+(r - r0) x n in 1-3, and in 4 the moment's first-order geometric change on the moving hull,
+(1/2) Re{alpha x conj(M^(1)) + xi x conj(F^(1))}, with M^(1) the first-order moment about r0 in the
+inertial frame: the pressure moment on S0 plus xi x F_hs + alpha x M_hs, M_hs = rho g iint z (r - r0)
+x n dS the hydrostatic moment. These follow from expanding -iint_{S(t)} p (r - r0) x n dS with
+r = r_b + X and n(t) = n + alpha x n to second order, as Pinkster does for the force. The moment is
+reported about the origin of the global axes, M_O = M_r0 + (r0 x F)_z, like the far field's.
+Verified on fixed bodies and by exact invariants; on a moving non-axisymmetric body it disagrees
+with the far field's yaw (up to a factor 2 at heave resonance, cause not found, docs/mooring.md):
+use the far-field yaw there.
 
 The waterline term assumes a wall-sided hull at the waterline (it uses the horizontal part of the
 panel normals). Velocities on the hull: tangential part from Capytaine's source distribution at the
