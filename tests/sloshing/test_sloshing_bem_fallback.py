@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from offload.errors import InputError
-from offload.geometry.tanks import PrismaticTank
-from offload.sloshing.bem_tank import bem_added_mass, mesh_restoring
+from offload.geometry.tanks import CuboidTank, PrismaticTank
+from offload.sloshing.bem_tank import bem_added_mass, mesh_restoring, wetted_tank_body
 from offload.sloshing.hydrodynamics import solve_tank
 
 PRISM = PrismaticTank(38.3, 35.8, 26.1)
@@ -34,3 +34,22 @@ def test_bem_matches_fe_for_prismatic_tank():
 def test_bem_needs_a_free_surface():
     with pytest.raises(InputError, match="fill_height"):
         bem_added_mass(PRISM.closed_mesh(6.0), 26.1, [0.5])
+
+
+def test_symmetric_bem_equals_full_mesh_bem():
+    # 20 x 16 m box at 2 m panels: 10 x 8 panels, none crosses x = 0 or y = 0, so the quarter
+    # mirrored by Capytaine is the same panel set as the full mesh and the same linear system,
+    # solved by block-circulant factorisation: equal to the full solve up to round-off (1e-9 of
+    # the largest entry, far below the mesh's ~1e-2 discretisation error)
+    box = CuboidTank(20.0, 16.0, 10.0)
+    mesh, h, w = box.closed_mesh(2.0), 4.0, np.array([0.7, 1.4])
+    full = bem_added_mass(mesh, h, w)
+    sym = bem_added_mass(mesh, h, w, symmetric=True)
+    assert wetted_tank_body(mesh, h, symmetric=True).mesh.nb_faces == wetted_tank_body(mesh, h).mesh.nb_faces
+    np.testing.assert_allclose(sym, full, rtol=0, atol=1e-9 * np.abs(full).max())
+
+
+def test_symmetric_bem_refuses_an_asymmetric_tank():
+    off_centre = CuboidTank(20.0, 16.0, 10.0).closed_mesh(2.0).translated_x(3.0)
+    with pytest.raises(InputError, match="symmetric"):
+        bem_added_mass(off_centre, 4.0, [0.7], symmetric=True)

@@ -17,12 +17,17 @@ from offload.conventions import DOFS, G_DEFAULT
 from offload.errors import InputError, require_range
 
 
-def wetted_tank_body(closed_mesh, fill_height: float):
+def wetted_tank_body(closed_mesh, fill_height: float, symmetric: bool = False):
     """Capytaine FloatingBody of the walls wetted below ``fill_height``, free surface at z = 0.
 
     ``closed_mesh``: closed Capytaine mesh of the container in tank-local coordinates (origin at
     the bottom centre, z up), normals pointing out of the liquid (``Tank.closed_mesh``). The body's
     rigid dofs rotate about the tank-local origin (now at z = -fill_height).
+
+    ``symmetric``: the container is symmetric about x = 0 and y = 0 (the extruded tanks and the
+    sphere): keep the quarter x >= 0, y >= 0 (panels crossing a plane are cut there) and let
+    Capytaine mirror it (nested ``ReflectionSymmetricMesh``), which evaluates the influence
+    matrices for one quarter of the columns and factorises four blocks of a quarter of the size.
     """
     import capytaine as cpt
 
@@ -35,14 +40,38 @@ def wetted_tank_body(closed_mesh, fill_height: float):
         raise InputError("fill_height", "no wetted panels below the filling plane")
     faces = np.array(wet.faces)[:, ::-1]  # normals into the liquid, as Capytaine's fluid side
     mesh = cpt.Mesh(vertices=wet.vertices, faces=faces, name="tank_walls")
+    if symmetric:
+        mesh = _quarter_symmetric(mesh)
     return cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=(0.0, 0.0, -h)),
                             name="tank")
 
 
+def _quadrant(mesh, sx: float, sy: float):
+    """The part of ``mesh`` with sx x >= 0 and sy y >= 0 (clipped() keeps the side the normal
+    points away from)."""
+    part = mesh.clipped(origin=(0.0, 0.0, 0.0), normal=(-sx, 0.0, 0.0))
+    return part.clipped(origin=(0.0, 0.0, 0.0), normal=(0.0, -sy, 0.0))
+
+
+def _quarter_symmetric(mesh):
+    """Quarter x >= 0, y >= 0 of ``mesh`` mirrored about y = 0 and x = 0 by Capytaine; the four
+    quadrants' wetted areas must agree (a necessary condition of the double symmetry)."""
+    import capytaine as cpt
+
+    areas = np.array([float(_quadrant(mesh, sx, sy).faces_areas.sum())
+                      for sx, sy in ((1, 1), (-1, 1), (1, -1), (-1, -1))])
+    if np.ptp(areas) > 1e-6 * areas.sum():
+        raise InputError("symmetric", "the wetted walls are not symmetric about x = 0 and y = 0 "
+                         f"(quadrant areas {np.round(areas, 3).tolist()} m^2)")
+    return cpt.ReflectionSymmetricMesh(cpt.ReflectionSymmetricMesh(_quadrant(mesh, 1, 1), plane="xOz"),
+                                       plane="yOz", name="tank_walls")
+
+
 def bem_added_mass(closed_mesh, fill_height: float, omega, density: float = 1.0,
-                   g: float = G_DEFAULT) -> np.ndarray:
+                   g: float = G_DEFAULT, symmetric: bool = False) -> np.ndarray:
     """Tank added mass (n_omega, 6, 6) [kg, kg m, kg m^2] about the tank's bottom centre, "wamit"
     split (the same quantity as :meth:`TankHydrodynamics.added_mass`), one BEM solve per frequency.
+    ``symmetric``: solve on the quarter mesh mirrored about x = 0 and y = 0 (:func:`wetted_tank_body`).
     """
     import capytaine as cpt
 
@@ -50,7 +79,7 @@ def bem_added_mass(closed_mesh, fill_height: float, omega, density: float = 1.0,
     if np.any(~np.isfinite(w)) or np.any(w <= 0):
         raise InputError("omega", "must be in (0, inf) rad/s")
     rho = require_range("density", density, 0.0, None, low_inclusive=False)
-    body = wetted_tank_body(closed_mesh, fill_height)
+    body = wetted_tank_body(closed_mesh, fill_height, symmetric)
     solver = cpt.BEMSolver(method="direct")
     out = np.zeros((w.size, 6, 6))
     for k, wk in enumerate(w):
