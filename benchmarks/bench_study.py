@@ -1,28 +1,41 @@
-"""Transfer-phase study: our way against the naive per-filling way (issue 10, benchmark 1).
+"""Transfer-phase study: our way against the naive per-filling way at equal accuracy (issue 10, benchmark 1).
 
 Our way (:func:`offload.interaction.transfer_study`): ONE exterior solution of the FLNG + LNGC tandem
 pair (324.62 m apart) serves every filling, and each filling's tanks come from one FE sloshing
 solution (:func:`offload.sloshing.solve_tank`, frequency-independent, shared by identical tanks).
 
 The naive way, as the thesis did with one WAMIT run per filling and as a Capytaine user would do
-today: per filling, a complete multi-body exterior solve (same meshes, lids, symmetry and
-Capytaine formulation as our study used, read from its result's ``bem_method``), plus a per-frequency BEM solve of each
-tank (:mod:`offload.sloshing.bem_tank`: flipped normals, direct method, the tank's own free surface,
-panel size ``TANK_PANEL`` m), assembled here into the same coupled equation of motion
-(:func:`offload.motions.multi_body.coupled_raos`) with the BEM tank added mass and the mesh tank
-restoring.
+today: per filling, a complete multi-body exterior solve (same meshes, lids, symmetry, water depth
+and Capytaine formulation as our study used, read from its result's attributes), plus a
+per-frequency BEM solve of each tank (:mod:`offload.sloshing.bem_tank`: flipped normals, direct
+method, the tank's own free surface; on the quarter mesh mirrored by Capytaine, as a careful user
+would do for these doubly symmetric tanks -- the full mesh's cost is printed too), assembled here
+into the same coupled equation of motion (:func:`offload.motions.multi_body.coupled_raos`) with the
+BEM tank added mass and the mesh tank restoring.
+
+Equal accuracy. The tank BEM converges slowly with its panel size (about first order: its error
+halves when the panel edge halves). ``TANK_PANEL`` is the coarsest size of the measured sequence at
+which the naive relative-motion RAOs agree with ours within 1 % (the issue's metric, ``_rel_diff``);
+the measurement and its numbers are in benchmarks/README.md, and this run prints the difference it
+reaches. The benchmark also prints a short convergence sweep of one tank at two frequencies, with the
+Richardson extrapolation of the BEM sequence: it lands on the FE tank, so the FE is the converged
+answer both approaches tend to, and the remaining difference is the naive BEM's.
 
 Reduced problem: coarse meshes, 3 fillings, 10 frequencies (4 with ``--quick``), 13 headings. Both
 ways run in full in this process, one after the other. Printed:
 
-- measured ratio naive / ours on the reduced problem;
+- the settings our run used (its result attributes: formulation, depth, and any lever recorded);
+- the tank convergence sweep and its Richardson extrapolation;
+- measured ratio naive / ours on the reduced problem (CPU seconds, see :func:`cpu_timed`, and wall
+  clock), where our time goes (the exterior BEM is our run minus the same run with its exterior read
+  from the cache it wrote), and the reduced ratio's ceiling F (1 + n_t W tau / E) (naive: F exteriors
+  and F n_t W tank solves; ours: at least one exterior E);
 - the extrapolation to 19 fillings x 200 frequencies, from the measured unit costs (per-frequency
   exterior solve e, per-filling FE tank solve f, per-tank per-frequency BEM tank solve tau):
-  ours = 200 e + 19 f, naive = 19 x 200 (e + n_tanks tau);
+  ours = 200 e + 19 f, naive = 19 x 200 (e + n_tanks tau), with the quarter mesh and the full mesh;
 - max relative difference of the relative-motion RAOs (per filling and dof: max |ours - naive|
   over headings and frequencies / max |naive|), naive against ours; and the same with the naive
-  exterior but our FE tank terms, which isolates the tank model: the first difference is the
-  discretisation error of the coarse per-frequency tank BEM, not an error of our reorganisation.
+  exterior but our FE tank terms, which isolates the tank model.
 
 With ``--quick`` the identical tanks at one filling are BEM-solved once and that time is counted for
 each of them (a per-tank BEM run solves every tank), as printed.
@@ -33,15 +46,17 @@ from __future__ import annotations
 import dataclasses
 import sys
 import tempfile
+import time
 
 import numpy as np
 import xarray as xr
+from scipy.optimize import brentq
 
 try:
-    from benchmarks import header, quiet_capytaine, timed
+    from benchmarks import header, quiet_capytaine
 except ImportError:  # run as a script: python benchmarks/bench_study.py
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parents[1]))
-    from benchmarks import header, quiet_capytaine, timed
+    from benchmarks import header, quiet_capytaine
 
 from offload.bem.bodies import BEMBody
 from offload.bem.solve import solve_exterior
@@ -56,11 +71,32 @@ from offload.transfer.relative_motion import relative_motion
 STUDY = "tandem"
 FILLINGS = ["lng10", "lng50", "lng90"]
 HEADINGS = np.radians(np.arange(0.0, 181.0, 15.0))  # 13
-#: Panel size [m] of the naive per-frequency tank BEM: the coarsest of benchmarks/bench_tanks.py.
-TANK_PANEL = 3.0
-#: A finer naive tank panel [m] (the finest of bench_tanks.py), whose cost the full version also prints.
-TANK_PANEL_FINE = 1.2
+#: Issue 10's accuracy target: relative-motion RAOs of the naive way within 1 % of ours.
+TARGET_DIFF = 0.01
+#: Panel size [m] of the naive tank BEM: the coarsest of the measured sequence (3, 2, 1.5, 1.2, 1 m)
+#: whose relative-motion RAOs are within TARGET_DIFF of ours (2026-12-18, benchmarks/README.md).
+TANK_PANEL = 1.5
+#: Convergence sweep: panel sizes [m], filling and frequencies [rad/s] (between the 50 % filling's
+#: first (0.80-0.84 rad/s) and second (1.25-1.31 rad/s) sloshing frequencies, and below the first).
+SWEEP_PANELS = (3.0, 2.0, 1.5, 1.2)
+SWEEP_FILLING = "lng50"
+SWEEP_OMEGA = np.array([0.5, 1.1])
+#: Added-mass entries scored by the sweep (0-based dof indices: surge .. yaw).
+SWEEP_ENTRIES = ((0, 0), (1, 1), (2, 2), (3, 3), (4, 4), (5, 5), (1, 3), (0, 4))
 TARGET_FILLINGS, TARGET_FREQUENCIES = 19, 200
+#: Result attributes that are bookkeeping, not settings of the run.
+_NOT_SETTINGS = {"cache_key", "positions", "coupling_points", "bodies", "case", "study", "arrangement",
+                 "capytaine_version", "rho", "g", "sweep_vessel"}
+
+
+def cpu_timed(fn, *args, **kwargs) -> tuple[object, float]:
+    """(fn(*args, **kwargs), CPU seconds of this process). The costs compared here are CPU time:
+    with OMP_NUM_THREADS=1 a solve's CPU time barely depends on the other processes of a shared
+    machine, its wall time does (by a factor 1-3 at a load of 5 on 2 cores); the wall-time ratio
+    is printed too."""
+    t0 = time.process_time()
+    out = fn(*args, **kwargs)
+    return out, time.process_time() - t0
 
 
 def reduced_case(fillings: list[str]):
@@ -90,10 +126,85 @@ def _rel_diff(a, b) -> tuple[float, dict]:
     return float(d.max()), per_dof
 
 
-def naive_study(case, omega, headings, share_identical_tanks: bool, method: str):
-    """Per filling: a complete exterior solve (Capytaine formulation ``method``, the one our study
-    used) and per-frequency BEM tanks. Returns the relative motions (naive tanks; FE tanks on the
-    same exteriors) and the measured unit times."""
+def richardson(h, a) -> tuple[float, float]:
+    """Richardson extrapolation of a(h) = a* + c h^q from three sizes h0 > h1 > h2 (any ratios):
+    the observed order q solves (a0 - a1)/(a1 - a2) = (h0^q - h1^q)/(h1^q - h2^q), then
+    a* = a2 - (a1 - a2) h2^q / (h1^q - h2^q) (Roache 1998, Verification and Validation in
+    Computational Science and Engineering, ch. 5; Celik et al. 2008, J. Fluids Eng. 130, 078001).
+    Returns (a*, q); (NaN, NaN) if the sequence is not monotone or q is outside (0.2, 6): not in
+    the asymptotic range."""
+    h0, h1, h2 = map(float, h)
+    a0, a1, a2 = map(float, a)
+    if a1 == a2 or (a0 - a1) / (a1 - a2) <= 0.0:
+        return float("nan"), float("nan")
+    r = (a0 - a1) / (a1 - a2)
+
+    def mismatch(q):  # the ratio grows monotonically with q for h0 > h1 > h2
+        return (h0**q - h1**q) / (h1**q - h2**q) - r
+
+    if mismatch(0.2) * mismatch(6.0) > 0.0:
+        return float("nan"), float("nan")
+    q = brentq(mismatch, 0.2, 6.0, xtol=1e-10)
+    return a2 - (a1 - a2) * h2**q / (h1**q - h2**q), q
+
+
+def tank_convergence(case, cond: str, omega, panel_sizes) -> dict:
+    """Naive tank BEM (quarter mesh) of one LNGC tank at filling ``cond`` for each panel size,
+    scored against the FE tank: per size the panel count, the grid size h = sqrt(wetted area /
+    panels), seconds per frequency and the max over SWEEP_ENTRIES and ``omega`` of
+    |A_bem - A_fe| / scale, scale = max(|A_fe|, the frozen liquid's mass-matrix entry (its
+    diagonal's geometric mean off the diagonal)); then the Richardson estimate of the three finest
+    sizes scored the same way, with the (min, median, max) of its observed orders."""
+    lq = loaded_condition(case, vessel_model(case, "lngc"), cond).liquids[0]
+    hyd = solve_tank(lq.tank, lq.fill_height)
+    fe = hyd.added_mass(omega, lq.density)
+    rigid = np.abs(np.diag(hyd.liquid_mass_matrix(lq.density)))
+    scale = np.maximum(np.abs(fe), np.sqrt(np.outer(rigid, rigid))[None])
+    rows, seq = [], []
+    for ps in panel_sizes:
+        mesh = lq.tank.closed_mesh(ps)
+        full = wetted_tank_body(mesh, lq.fill_height).mesh
+        a, t = cpu_timed(bem_added_mass, mesh, lq.fill_height, omega, density=lq.density, g=case.environment.g,
+                     symmetric=True)
+        err = max(float(np.max(np.abs(a[:, i, j] - fe[:, i, j]) / scale[:, i, j])) for i, j in SWEEP_ENTRIES)
+        h = float(np.sqrt(full.faces_areas.sum() / full.nb_faces))
+        rows.append(dict(panel=ps, panels=full.nb_faces, h=h, seconds=t / len(omega), error=err))
+        seq.append(a)
+    hs = [r["h"] for r in rows[-3:]]
+    est, orders = [], []
+    for k in range(len(omega)):
+        for i, j in SWEEP_ENTRIES:
+            a_star, q = richardson(hs, [s[k, i, j] for s in seq[-3:]])
+            est.append(abs(a_star - fe[k, i, j]) / scale[k, i, j])
+            orders.append(q)
+    return dict(rows=rows, fill_height=lq.fill_height, richardson_error=float(np.nanmax(est)),
+                orders=tuple(float(x) for x in np.nanpercentile(orders, [0, 50, 100])),
+                not_asymptotic=int(np.isnan(orders).sum()), n_scored=len(orders))
+
+
+def naive_tank_terms(case, lc, omega, panel: float, share_identical_tanks: bool, symmetric: bool = True):
+    """Per-frequency BEM added mass (n_omega, 6, 6) and mesh restoring (6, 6) of every tank of the
+    loaded condition ``lc``, about the vessel origin; the BEM seconds spent (every tank counted,
+    shared or not: a per-tank BEM run solves each) and the first tank's wetted panel count."""
+    a_tank, c_tank, memo, spent = np.zeros((len(omega), 6, 6)), np.zeros((6, 6)), {}, 0.0
+    for lq in lc.liquids:
+        mesh = lq.tank.closed_mesh(panel)
+        key = (lq.tank, lq.fill_height)
+        if not (share_identical_tanks and key in memo):
+            memo[key] = cpu_timed(bem_added_mass, mesh, lq.fill_height, omega, density=lq.density,
+                              g=case.environment.g, symmetric=symmetric)
+        a_local, dt = memo[key]
+        spent += dt
+        a_tank += _moved(a_local, lq.position)
+        c_tank += mesh_restoring(mesh, lq.fill_height, lq.density, lq.position, g=case.environment.g)
+    n = wetted_tank_body(lc.liquids[0].tank.closed_mesh(panel), lc.liquids[0].fill_height).mesh.nb_faces
+    return a_tank, c_tank, spent, n
+
+
+def naive_study(case, env, omega, headings, share_identical_tanks: bool, method: str, panel: float):
+    """Per filling: a complete exterior solve (environment ``env`` and Capytaine formulation
+    ``method``, those our study used) and per-frequency BEM tanks at ``panel`` m. Returns the
+    relative motions (naive tanks; FE tanks on the same exteriors) and the measured unit times."""
     study = case.transfer[STUDY]
     arr = case.arrangements[study.arrangement]
     vessels = list(arr.positions)
@@ -103,25 +214,14 @@ def naive_study(case, omega, headings, share_identical_tanks: bool, method: str)
     (va, pa), (vb, pb) = study.coupling_points.items()
     rel_bem, rel_fe, t_ext, t_tank, panels = [], [], [], [], []
     for cond in study.conditions["lngc"]:
-        ext, t = timed(solve_exterior, bodies, case.environment, omega, headings, use_cache=False,
-                       progress=False, method=method)
+        ext, t = cpu_timed(solve_exterior, bodies, env, omega, headings, use_cache=False, progress=False,
+                       method=method)
         t_ext.append(t)
         lc = loaded_condition(case, models["lngc"], cond)
-        a_tank, c_tank, memo, spent = np.zeros((len(omega), 6, 6)), np.zeros((6, 6)), {}, 0.0
-        for lq in lc.liquids:
-            mesh = lq.tank.closed_mesh(TANK_PANEL)
-            key = (lq.tank, lq.fill_height)
-            if not (share_identical_tanks and key in memo):
-                memo[key] = timed(bem_added_mass, mesh, lq.fill_height, omega, density=lq.density,
-                                  g=case.environment.g)
-            a_local, dt = memo[key]
-            spent += dt  # shared or not, every tank is counted: a per-tank BEM run solves each
-            a_tank += _moved(a_local, lq.position)
-            c_tank += mesh_restoring(mesh, lq.fill_height, lq.density, lq.position, g=case.environment.g)
-        t_tank.append(spent)
-        panels.append(wetted_tank_body(lc.liquids[0].tank.closed_mesh(TANK_PANEL),
-                                       lc.liquids[0].fill_height).mesh.nb_faces)
         w = ext["omega"].values
+        a_tank, c_tank, spent, n = naive_tank_terms(case, lc, w, panel, share_identical_tanks)
+        t_tank.append(spent)
+        panels.append(n)
         flng = condition_matrices(lc_flng, w, ext, body="flng")
         ours_m = condition_matrices(lc, w, ext, body="lngc")  # mass and damping as in our study
         m = dataclasses.replace(ours_m, restoring=lc.hull_restoring() + c_tank, tank_added_mass=a_tank)
@@ -133,14 +233,34 @@ def naive_study(case, omega, headings, share_identical_tanks: bool, method: str)
             dict(ext=t_ext, tank=t_tank, n_tanks=n_tanks, tank_panels=panels))
 
 
+def _settings(attrs: dict) -> str:
+    """The run-defining attributes of a result (formulation, depth, panels, levers), one line."""
+    return "; ".join(f"{k}={v}" for k, v in attrs.items() if k not in _NOT_SETTINGS)
+
+
+def _print_convergence(conv: dict) -> None:
+    print(f"naive tank BEM convergence, one tank at {SWEEP_FILLING} (h = {conv['fill_height']:.2f} m), "
+          f"omega {', '.join(f'{x:g}' for x in SWEEP_OMEGA)} rad/s, quarter mesh; error = max over "
+          f"A11..A66, A24, A15 of |A_bem - A_fe| / max(|A_fe|, frozen-liquid entry):")
+    for r in conv["rows"]:
+        print(f"   {r['panel']:.1f} m: {r['panels']} panels (h = {r['h']:.2f} m), {r['seconds']:.2f} s/frequency, "
+              f"error {r['error']:.1e}")
+    lo, mid, hi = conv["orders"]
+    print(f"   Richardson extrapolation of the three finest (observed order {mid:.2f}, {lo:.2f}..{hi:.2f}; "
+          f"{conv['not_asymptotic']} of {conv['n_scored']} entries not monotone): {conv['richardson_error']:.1e} "
+          f"from the FE, against {conv['rows'][-1]['error']:.1e} for the finest BEM -> the BEM converges "
+          f"to the FE tank")
+
+
 def bench_study(quick: bool = False) -> dict:
-    """Issue 10.1: reduced transfer-phase study, ours vs naive; ratio, extrapolation, differences."""
+    """Issue 10.1: reduced transfer-phase study at equal accuracy, ours vs naive; ratio,
+    extrapolation, where our time goes, differences."""
     from benchmarks.bench_bem import warm_up
 
     n_freq = 4 if quick else 10
     omega = np.linspace(0.25, 1.3, n_freq)
-    header(f"B. transfer-phase study, our way vs the naive per-filling way (issue 10.1): coarse meshes, "
-           f"{len(FILLINGS)} fillings, {n_freq} frequencies, {HEADINGS.size} headings")
+    header(f"B. transfer-phase study at equal accuracy, our way vs the naive per-filling way (issue 10.1): "
+           f"coarse meshes, {len(FILLINGS)} fillings, {n_freq} frequencies, {HEADINGS.size} headings")
     quiet_capytaine()
     warm_up()
     case = reduced_case(FILLINGS)
@@ -148,35 +268,74 @@ def bench_study(quick: bool = False) -> dict:
     # ours, from scratch: empty exterior cache, empty FE tank cache (solve_tank's lru_cache, cleared
     # through its private handle, the only way to make the FE cost count again in one process)
     _solve_cached.cache_clear()
+    wall = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
-        (motions, relative), t_ours = timed(transfer_study, case, STUDY, omega=omega, headings=HEADINGS,
-                                      cache_dir=tmp, progress=False)
+        (motions, relative), t_ours = cpu_timed(transfer_study, case, STUDY, omega=omega, headings=HEADINGS,
+                                                cache_dir=tmp, progress=False)
+        wall_ours = time.perf_counter() - wall
+        # where our time goes: the same study again with its exterior read from the cache just
+        # written (FE tanks solved again), so the cold run minus this one is the exterior BEM solve
+        _solve_cached.cache_clear()
+        t_warm = cpu_timed(transfer_study, case, STUDY, omega=omega, headings=HEADINGS, cache_dir=tmp,
+                           progress=False)[1]
     ours = relative["relative_motion"]
+    print(f"our run's settings (result attributes): {_settings(motions.attrs)}")
+    print("seconds below are CPU seconds of this process (cpu_timed), unless said wall clock")
     # its frequency-independent part, re-measured alone: one FE tank solution per filling
     lngc = vessel_model(case, "lngc")
     _solve_cached.cache_clear()
     t_fe = []
     for cond in FILLINGS:
         lq = loaded_condition(case, lngc, cond).liquids[0]
-        t_fe.append(timed(solve_tank, lq.tank, lq.fill_height)[1])
+        t_fe.append(cpu_timed(solve_tank, lq.tank, lq.fill_height)[1])
+
+    conv = tank_convergence(case, SWEEP_FILLING, SWEEP_OMEGA, SWEEP_PANELS)
+    _print_convergence(conv)
 
     method = motions.attrs.get("bem_method", "indirect")
-    naive_bem, naive_fe, t = naive_study(case, omega, HEADINGS, share_identical_tanks=quick, method=method)
+    env = dataclasses.replace(case.environment, depth=float(motions.attrs.get("water_depth", case.environment.depth)))
+    wall = time.perf_counter()
+    naive_bem, naive_fe, t = naive_study(case, env, omega, HEADINGS, share_identical_tanks=quick, method=method,
+                                         panel=TANK_PANEL)
+    wall_naive = time.perf_counter() - wall
     t_naive = sum(t["ext"]) + sum(t["tank"])
     n_t = t["n_tanks"]
+    d_bem, per_bem = _rel_diff(ours, naive_bem)
+    d_fe, _ = _rel_diff(ours, naive_fe)
 
-    print(f"Capytaine formulation of both: {method}")
+    print(f"naive tank BEM at {TANK_PANEL} m: max relative difference of the relative-motion RAOs, ours vs "
+          f"naive: {100 * d_bem:.2f} % ({'within' if d_bem <= TARGET_DIFF else 'NOT within'} the "
+          f"{100 * TARGET_DIFF:.0f} % target) [per dof: {', '.join(f'{k} {100 * v:.2f} %' for k, v in per_bem.items())}]")
+    print(f"   ours vs naive exterior with our FE tanks (isolates the tank model): {d_fe:.1e} (the "
+          f"reorganisation itself; Capytaine 3.0.0's finite-depth coefficients may differ run to run, up "
+          f"to 2.5e-4 here, benchmarks/README.md)")
+    print("   (difference per filling and dof: max over headings and frequencies of |ours - naive| / "
+          "max |naive|)")
+    print(f"Capytaine formulation of both: {method}, water depth {env.depth} m")
     print(f"ours : {t_ours:.1f} s  (one exterior solve of {n_freq} frequencies + FE tanks "
           f"{', '.join(f'{x:.2f}' for x in t_fe)} s per filling, identical tanks shared)")
     print(f"naive: {t_naive:.1f} s  (per filling: exterior {', '.join(f'{x:.1f}' for x in t['ext'])} s; "
           f"BEM tanks {', '.join(f'{x:.1f}' for x in t['tank'])} s = {n_t} tanks x {n_freq} frequencies, "
-          f"{', '.join(map(str, t['tank_panels']))} panels per tank at {TANK_PANEL} m"
+          f"{', '.join(map(str, t['tank_panels']))} panels per tank at {TANK_PANEL} m, quarter mesh"
           f"{'; --quick: one BEM per filling, counted for each of the identical tanks' if quick else ''})")
-    print(f"RATIO naive / ours, measured on the reduced problem: {t_naive / t_ours:.1f}")
+    print(f"RATIO naive / ours, measured on the reduced problem at equal accuracy: {t_naive / t_ours:.1f} "
+          f"(CPU seconds; wall clock {wall_naive:.0f} s / {wall_ours:.0f} s = {wall_naive / wall_ours:.1f})")
+
+    ext_mean = float(np.mean(t["ext"]))
+    t_ext_ours = t_ours - t_warm
+    rest = t_warm - sum(t_fe)
+    print(f"where our time goes: exterior BEM {t_ext_ours:.1f} s ({100 * t_ext_ours / t_ours:.0f} %; our run "
+          f"minus the same run with the exterior read from its cache, {t_warm:.1f} s; the naive per-filling "
+          f"exterior: {ext_mean:.1f} s), FE tanks {sum(t_fe):.1f} s ({100 * sum(t_fe) / t_ours:.0f} %), the rest "
+          f"(meshes, balance checks, cache reading, assembly, RAOs) {rest:.1f} s ({100 * rest / t_ours:.0f} %)")
+    F0 = len(FILLINGS)
+    print(f"   ceiling of the reduced ratio: naive = {F0} exteriors + {F0} x {n_t} x {n_freq} tank solves, ours "
+          f">= 1 exterior -> at most {F0} x (1 + tank BEM / exterior) = "
+          f"{F0 * (1 + float(np.mean(t['tank'])) / ext_mean):.1f}")
 
     e_ours = (t_ours - sum(t_fe)) / n_freq  # per-frequency cost of ours (exterior + assembly)
     f = float(np.mean(t_fe))
-    e_naive = float(np.mean(t["ext"])) / n_freq
+    e_naive = ext_mean / n_freq
     tau = float(np.mean(t["tank"])) / (n_t * n_freq)
     F, W = TARGET_FILLINGS, TARGET_FREQUENCIES
     ours_x = W * e_ours + F * f
@@ -187,36 +346,23 @@ def bench_study(quick: bool = False) -> dict:
     print(f"extrapolated to {F} fillings x {W} frequencies: ours = {W} x {e_ours:.2f} + {F} x {f:.2f} = "
           f"{ours_x:.0f} s; naive = {F} x {W} x ({e_naive:.2f} + {n_t} x {tau:.2f}) = {naive_x:.0f} s; "
           f"RATIO {naive_x / ours_x:.0f}")
-    print(f"   (same extrapolation with identical tanks shared by the naive user too: "
+    print(f"   (same extrapolation with identical tanks shared by the naive user: "
           f"{F * W * (e_naive + tau) / ours_x:.0f})")
 
-    if not quick:
-        # the naive tank BEM at a finer panel: bench_tanks.py finds 1.2 m still ~300x less accurate than
-        # the FE on the cuboid (A22 error ~4e-3 vs ~1e-5); its unit cost, measured on one tank at the
-        # middle filling, two frequencies, then the naive total modelled from the measured unit costs
-        lq = loaded_condition(case, lngc, FILLINGS[len(FILLINGS) // 2]).liquids[0]
-        mesh = lq.tank.closed_mesh(TANK_PANEL_FINE)
-        n_fine = wetted_tank_body(mesh, lq.fill_height).mesh.nb_faces
-        tau_f = timed(bem_added_mass, mesh, lq.fill_height, omega[:2], density=lq.density)[1] / 2
-        red = sum(t["ext"]) + len(FILLINGS) * n_t * n_freq * tau_f
-        ext_f = F * W * (e_naive + n_t * tau_f)
-        print(f"with the naive tank BEM at {TANK_PANEL_FINE} m ({n_fine} panels at {lq.fill_height:.1f} m): "
-              f"{tau_f:.2f} s/tank/frequency (measured on 2 frequencies): modelled reduced ratio "
-              f"{red / t_ours:.1f}, extrapolated {ext_f / ours_x:.0f} (tanks shared: "
-              f"{F * W * (e_naive + tau_f) / ours_x:.0f})")
-
-    d_bem, per_bem = _rel_diff(ours, naive_bem)
-    d_fe, _ = _rel_diff(ours, naive_fe)
-    print(f"max relative difference of the relative-motion RAOs, ours vs naive (BEM tanks at {TANK_PANEL} m): "
-          f"{100 * d_bem:.2f} %  [per dof: {', '.join(f'{k} {100 * v:.2f} %' for k, v in per_bem.items())}]")
-    print(f"   ours vs naive exterior with our FE tanks (isolates the tank model): {d_fe:.1e}  -> the "
-          f"difference above is the coarse per-frequency tank BEM's discretisation error; this one is not "
-          f"0 because Capytaine 3.0.0's finite-depth coefficients differ run to run by 1e-6..1e-4 "
-          f"(its default Python Prony decomposition is not deterministic, benchmarks/README.md; two "
-          f"identical runs of our study differed by 2.5e-4 here)")
-    print("   (difference per filling and dof: max over headings and frequencies of |ours - naive| / "
-          "max |naive|)")
-    return dict(ratio=t_naive / t_ours, ratio_extrapolated=naive_x / ours_x, diff=d_bem, diff_fe=d_fe)
+    # the same naive tank BEM without the symmetry (a user who meshes the whole tank): its unit cost
+    # measured on one tank at the sweep's filling and frequencies, the naive totals modelled with it
+    lq = loaded_condition(case, lngc, SWEEP_FILLING).liquids[0]
+    mesh = lq.tank.closed_mesh(TANK_PANEL)
+    tau_s = cpu_timed(bem_added_mass, mesh, lq.fill_height, SWEEP_OMEGA, density=lq.density, symmetric=True)[1]
+    tau_f = cpu_timed(bem_added_mass, mesh, lq.fill_height, SWEEP_OMEGA, density=lq.density)[1]
+    k = tau_f / tau_s
+    red = sum(t["ext"]) + k * sum(t["tank"])
+    print(f"full tank mesh instead of the quarter: {k:.2f} x the tank BEM time (one tank, {SWEEP_FILLING}, "
+          f"{SWEEP_OMEGA.size} frequencies, measured one after the other): modelled reduced ratio "
+          f"{red / t_ours:.1f}, extrapolated {F * W * (e_naive + n_t * k * tau) / ours_x:.0f} (tanks shared: "
+          f"{F * W * (e_naive + k * tau) / ours_x:.0f})")
+    return dict(ratio=t_naive / t_ours, ratio_extrapolated=naive_x / ours_x, diff=d_bem, diff_fe=d_fe,
+                convergence=conv)
 
 
 def main(argv: list[str] | None = None) -> None:
