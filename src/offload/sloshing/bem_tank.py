@@ -24,10 +24,11 @@ def wetted_tank_body(closed_mesh, fill_height: float, symmetric: bool = False):
     the bottom centre, z up), normals pointing out of the liquid (``Tank.closed_mesh``). The body's
     rigid dofs rotate about the tank-local origin (now at z = -fill_height).
 
-    ``symmetric``: the container is symmetric about x = 0 and y = 0 (the extruded tanks and the
-    sphere): keep the quarter x >= 0, y >= 0 (panels crossing a plane are cut there) and let
-    Capytaine mirror it (nested ``ReflectionSymmetricMesh``), which evaluates the influence
-    matrices for one quarter of the columns and factorises four blocks of a quarter of the size.
+    ``symmetric``: the container is symmetric about x = 0 and y = 0 (e.g. the extruded tanks and
+    the sphere; the four quadrants' wetted areas are checked): keep the quarter x >= 0, y >= 0
+    (panels crossing a plane are cut there) and let Capytaine mirror it (nested
+    ``ReflectionSymmetricMesh``), which evaluates the influence matrices for one quarter of the
+    columns and factorises four blocks of a quarter of the size.
     """
     import capytaine as cpt
 
