@@ -31,8 +31,9 @@ ways run in full in this process, one after the other. Printed:
   from the cache it wrote), and the reduced ratio's ceiling F (1 + n_t W tau / E) (naive: F exteriors
   and F n_t W tank solves; ours: at least one exterior E);
 - the extrapolation to 19 fillings x 200 frequencies, from the measured unit costs (per-frequency
-  exterior solve e, per-filling FE tank solve f, per-tank per-frequency BEM tank solve tau):
-  ours = 200 e + 19 f, naive = 19 x 200 (e + n_tanks tau), with the quarter mesh and the full mesh;
+  exterior solve e, per-filling FE tank solve f, per-tank BEM body set-up o and per-tank
+  per-frequency BEM tank solve tau): ours = 200 e + 19 f, naive = 19 (200 e + n_tanks (o + 200 tau)),
+  with the quarter mesh and the full mesh;
 - max relative difference of the relative-motion RAOs (per filling and dof: max |ours - naive|
   over headings and frequencies / max |naive|), naive against ours; and the same with the naive
   exterior but our FE tank terms, which isolates the tank model.
@@ -185,7 +186,9 @@ def tank_convergence(case, cond: str, omega, panel_sizes) -> dict:
 def naive_tank_terms(case, lc, omega, panel: float, share_identical_tanks: bool, symmetric: bool = True):
     """Per-frequency BEM added mass (n_omega, 6, 6) and mesh restoring (6, 6) of every tank of the
     loaded condition ``lc``, about the vessel origin; the BEM seconds spent (every tank counted,
-    shared or not: a per-tank BEM run solves each) and the first tank's wetted panel count."""
+    shared or not: a per-tank BEM run solves each); the seconds of one call's frequency-independent
+    part (building the wetted, quarter-mirrored body: clipping the mesh, several seconds at 1.5 m);
+    and the first tank's wetted panel count."""
     a_tank, c_tank, memo, spent = np.zeros((len(omega), 6, 6)), np.zeros((6, 6)), {}, 0.0
     for lq in lc.liquids:
         mesh = lq.tank.closed_mesh(panel)
@@ -197,8 +200,9 @@ def naive_tank_terms(case, lc, omega, panel: float, share_identical_tanks: bool,
         spent += dt
         a_tank += _moved(a_local, lq.position)
         c_tank += mesh_restoring(mesh, lq.fill_height, lq.density, lq.position, g=case.environment.g)
-    n = wetted_tank_body(lc.liquids[0].tank.closed_mesh(panel), lc.liquids[0].fill_height).mesh.nb_faces
-    return a_tank, c_tank, spent, n
+    first = lc.liquids[0]
+    body, one_off = cpu_timed(wetted_tank_body, first.tank.closed_mesh(panel), first.fill_height, symmetric)
+    return a_tank, c_tank, spent, one_off, body.mesh.nb_faces
 
 
 def naive_study(case, env, omega, headings, share_identical_tanks: bool, method: str, panel: float):
@@ -212,15 +216,16 @@ def naive_study(case, env, omega, headings, share_identical_tanks: bool, method:
     bodies = [BEMBody(v, models[v].hull.wetted, arr.positions[v], lid_mesh=models[v].hull.lid) for v in vessels]
     lc_flng = loaded_condition(case, models["flng"], study.conditions["flng"][0])
     (va, pa), (vb, pb) = study.coupling_points.items()
-    rel_bem, rel_fe, t_ext, t_tank, panels = [], [], [], [], []
+    rel_bem, rel_fe, t_ext, t_tank, t_once, panels = [], [], [], [], [], []
     for cond in study.conditions["lngc"]:
         ext, t = cpu_timed(solve_exterior, bodies, env, omega, headings, use_cache=False, progress=False,
                        method=method)
         t_ext.append(t)
         lc = loaded_condition(case, models["lngc"], cond)
         w = ext["omega"].values
-        a_tank, c_tank, spent, n = naive_tank_terms(case, lc, w, panel, share_identical_tanks)
+        a_tank, c_tank, spent, once, n = naive_tank_terms(case, lc, w, panel, share_identical_tanks)
         t_tank.append(spent)
+        t_once.append(once)
         panels.append(n)
         flng = condition_matrices(lc_flng, w, ext, body="flng")
         ours_m = condition_matrices(lc, w, ext, body="lngc")  # mass and damping as in our study
@@ -230,7 +235,7 @@ def naive_study(case, env, omega, headings, share_identical_tanks: bool, method:
             out.append(relative_motion(rao, pa, rao, pb, body_a=va, body_b=vb))
     n_tanks = len(lc.liquids)
     return (xr.concat(rel_bem, "condition"), xr.concat(rel_fe, "condition"),
-            dict(ext=t_ext, tank=t_tank, n_tanks=n_tanks, tank_panels=panels))
+            dict(ext=t_ext, tank=t_tank, tank_once=t_once, n_tanks=n_tanks, tank_panels=panels))
 
 
 def _settings(attrs: dict) -> str:
@@ -336,31 +341,42 @@ def bench_study(quick: bool = False) -> dict:
     e_ours = (t_ours - sum(t_fe)) / n_freq  # per-frequency cost of ours (exterior + assembly)
     f = float(np.mean(t_fe))
     e_naive = ext_mean / n_freq
-    tau = float(np.mean(t["tank"])) / (n_t * n_freq)
+    # a tank BEM call = a one-off body set-up o + tau per frequency; with --quick one call per filling
+    # serves its identical tanks but is counted for each, so the set-up is counted n_t times either way
+    o = float(np.mean(t["tank_once"]))
+    tau = (float(np.mean(t["tank"])) - n_t * o) / (n_t * n_freq)
     F, W = TARGET_FILLINGS, TARGET_FREQUENCIES
+
+    def naive_total(tanks: int, tau_k: float) -> float:
+        return F * (W * e_naive + tanks * (o + W * tau_k))
+
     ours_x = W * e_ours + F * f
-    naive_x = F * W * (e_naive + n_t * tau)
+    naive_x = naive_total(n_t, tau)
     print(f"unit costs: ours {e_ours:.2f} s/frequency (exterior + assembly, and its one-off meshing, checks "
           f"and cache writes spread over the frequencies: conservative), FE tank {f:.2f} s/filling; "
-          f"naive exterior {e_naive:.2f} s/frequency/filling, BEM tank {tau:.2f} s/tank/frequency")
+          f"naive exterior {e_naive:.2f} s/frequency/filling (its one-off set-up spread likewise), BEM tank "
+          f"{o:.2f} s/tank/filling (body set-up, measured alone) + {tau:.2f} s/tank/frequency")
     print(f"extrapolated to {F} fillings x {W} frequencies: ours = {W} x {e_ours:.2f} + {F} x {f:.2f} = "
-          f"{ours_x:.0f} s; naive = {F} x {W} x ({e_naive:.2f} + {n_t} x {tau:.2f}) = {naive_x:.0f} s; "
-          f"RATIO {naive_x / ours_x:.0f}")
+          f"{ours_x:.0f} s; naive = {F} x ({W} x {e_naive:.2f} + {n_t} x ({o:.2f} + {W} x {tau:.2f})) = "
+          f"{naive_x:.0f} s; RATIO {naive_x / ours_x:.0f}")
     print(f"   (same extrapolation with identical tanks shared by the naive user: "
-          f"{F * W * (e_naive + tau) / ours_x:.0f})")
+          f"{naive_total(1, tau) / ours_x:.0f})")
 
-    # the same naive tank BEM without the symmetry (a user who meshes the whole tank): its unit cost
-    # measured on one tank at the sweep's filling and frequencies, the naive totals modelled with it
+    # the same naive tank BEM without the symmetry (a user who meshes the whole tank): its cost per
+    # frequency (a call minus its body set-up) measured on one tank at the sweep's filling and the
+    # reduced frequencies, against the quarter's; the naive totals modelled with that factor
     lq = loaded_condition(case, lngc, SWEEP_FILLING).liquids[0]
     mesh = lq.tank.closed_mesh(TANK_PANEL)
-    tau_s = cpu_timed(bem_added_mass, mesh, lq.fill_height, SWEEP_OMEGA, density=lq.density, symmetric=True)[1]
-    tau_f = cpu_timed(bem_added_mass, mesh, lq.fill_height, SWEEP_OMEGA, density=lq.density)[1]
-    k = tau_f / tau_s
+    per_frequency = []
+    for sym in (True, False):
+        call = cpu_timed(bem_added_mass, mesh, lq.fill_height, omega, density=lq.density, symmetric=sym)[1]
+        per_frequency.append(call - cpu_timed(wetted_tank_body, mesh, lq.fill_height, sym)[1])
+    k = per_frequency[1] / per_frequency[0]
     red = sum(t["ext"]) + k * sum(t["tank"])
-    print(f"full tank mesh instead of the quarter: {k:.2f} x the tank BEM time (one tank, {SWEEP_FILLING}, "
-          f"{SWEEP_OMEGA.size} frequencies, measured one after the other): modelled reduced ratio "
-          f"{red / t_ours:.1f}, extrapolated {F * W * (e_naive + n_t * k * tau) / ours_x:.0f} (tanks shared: "
-          f"{F * W * (e_naive + k * tau) / ours_x:.0f})")
+    print(f"full tank mesh instead of the quarter: {k:.2f} x the tank BEM time per frequency (one tank, "
+          f"{SWEEP_FILLING}, {n_freq} frequencies, measured one after the other): modelled reduced ratio "
+          f"{red / t_ours:.1f}, extrapolated {naive_total(n_t, k * tau) / ours_x:.0f} (tanks shared: "
+          f"{naive_total(1, k * tau) / ours_x:.0f})")
     return dict(ratio=t_naive / t_ours, ratio_extrapolated=naive_x / ours_x, diff=d_bem, diff_fe=d_fe,
                 convergence=conv)
 
