@@ -336,7 +336,8 @@ def bench_study(quick: bool = False) -> dict:
     F0 = len(FILLINGS)
     print(f"   ceiling of the reduced ratio: naive = {F0} exteriors + {F0} x {n_t} x {n_freq} tank solves, ours "
           f">= 1 exterior -> at most {F0} x (1 + tank BEM / exterior) = "
-          f"{F0 * (1 + float(np.mean(t['tank'])) / ext_mean):.1f}")
+          f"{F0 * (1 + float(np.mean(t['tank'])) / ext_mean):.1f} (with the naive exterior's mean; ours and "
+          f"the naive exteriors are one solve, their measured times scatter by ~10-20 %)")
 
     e_ours = (t_ours - sum(t_fe)) / n_freq  # per-frequency cost of ours (exterior + assembly)
     f = float(np.mean(t_fe))
@@ -347,11 +348,11 @@ def bench_study(quick: bool = False) -> dict:
     tau = (float(np.mean(t["tank"])) - n_t * o) / (n_t * n_freq)
     F, W = TARGET_FILLINGS, TARGET_FREQUENCIES
 
-    def naive_total(tanks: int, tau_k: float) -> float:
-        return F * (W * e_naive + tanks * (o + W * tau_k))
+    def naive_total(tanks: int, o_k: float, tau_k: float) -> float:
+        return F * (W * e_naive + tanks * (o_k + W * tau_k))
 
     ours_x = W * e_ours + F * f
-    naive_x = naive_total(n_t, tau)
+    naive_x = naive_total(n_t, o, tau)
     print(f"unit costs: ours {e_ours:.2f} s/frequency (exterior + assembly, and its one-off meshing, checks "
           f"and cache writes spread over the frequencies: conservative), FE tank {f:.2f} s/filling; "
           f"naive exterior {e_naive:.2f} s/frequency/filling (its one-off set-up spread likewise), BEM tank "
@@ -360,23 +361,27 @@ def bench_study(quick: bool = False) -> dict:
           f"{ours_x:.0f} s; naive = {F} x ({W} x {e_naive:.2f} + {n_t} x ({o:.2f} + {W} x {tau:.2f})) = "
           f"{naive_x:.0f} s; RATIO {naive_x / ours_x:.0f}")
     print(f"   (same extrapolation with identical tanks shared by the naive user: "
-          f"{naive_total(1, tau) / ours_x:.0f})")
+          f"{naive_total(1, o, tau) / ours_x:.0f})")
 
     # the same naive tank BEM without the symmetry (a user who meshes the whole tank): its cost per
     # frequency (a call minus its body set-up) measured on one tank at the sweep's filling and the
     # reduced frequencies, against the quarter's; the naive totals modelled with that factor
     lq = loaded_condition(case, lngc, SWEEP_FILLING).liquids[0]
     mesh = lq.tank.closed_mesh(TANK_PANEL)
-    per_frequency = []
+    per_frequency, set_up = [], []
     for sym in (True, False):
         call = cpu_timed(bem_added_mass, mesh, lq.fill_height, omega, density=lq.density, symmetric=sym)[1]
-        per_frequency.append(call - cpu_timed(wetted_tank_body, mesh, lq.fill_height, sym)[1])
+        set_up.append(cpu_timed(wetted_tank_body, mesh, lq.fill_height, sym)[1])
+        per_frequency.append(call - set_up[-1])
     k = per_frequency[1] / per_frequency[0]
-    red = sum(t["ext"]) + k * sum(t["tank"])
-    print(f"full tank mesh instead of the quarter: {k:.2f} x the tank BEM time per frequency (one tank, "
-          f"{SWEEP_FILLING}, {n_freq} frequencies, measured one after the other): modelled reduced ratio "
-          f"{red / t_ours:.1f}, extrapolated {naive_total(n_t, k * tau) / ours_x:.0f} (tanks shared: "
-          f"{naive_total(1, k * tau) / ours_x:.0f})")
+    o_full = o * set_up[1] / set_up[0]
+    tank_frequencies = sum(t["tank"]) - n_t * sum(t["tank_once"])  # the quarter's per-frequency part
+    red = sum(t["ext"]) + len(t["ext"]) * n_t * o_full + k * tank_frequencies
+    print(f"full tank mesh instead of the quarter: {k:.2f} x the tank BEM time per frequency, body set-up "
+          f"{set_up[1]:.2f} s instead of {set_up[0]:.2f} s (one tank, {SWEEP_FILLING}, {n_freq} frequencies, "
+          f"measured one after the other): modelled reduced ratio {red / t_ours:.1f}, extrapolated "
+          f"{naive_total(n_t, o_full, k * tau) / ours_x:.0f} (tanks shared: "
+          f"{naive_total(1, o_full, k * tau) / ours_x:.0f})")
     return dict(ratio=t_naive / t_ours, ratio_extrapolated=naive_x / ours_x, diff=d_bem, diff_fe=d_fe,
                 convergence=conv)
 
