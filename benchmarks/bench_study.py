@@ -13,8 +13,8 @@ would do for these doubly symmetric tanks -- the full mesh's cost is printed too
 into the same coupled equation of motion (:func:`offload.motions.multi_body.coupled_raos`) with the
 BEM tank added mass and the mesh tank restoring.
 
-Equal accuracy. The tank BEM converges slowly with its panel size (about first order: its error
-halves when the panel edge halves). ``TANK_PANEL`` is the coarsest size of the measured sequence at
+Equal accuracy. The tank BEM converges slowly with its panel size h (observed orders 1-2: the
+RAO difference to ours goes as h^1.2, benchmarks/README.md). ``TANK_PANEL`` is the coarsest size of the measured sequence at
 which the naive relative-motion RAOs agree with ours within 1 % (the issue's metric, ``_rel_diff``);
 the measurement and its numbers are in benchmarks/README.md, and this run prints the difference it
 reaches. The benchmark also prints a short convergence sweep of one tank at two frequencies, with the
