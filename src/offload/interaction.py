@@ -8,18 +8,22 @@ mass, restoring and tank terms of each condition, which enter a batched 12 x 12 
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 import xarray as xr
 
 from offload.bem.bodies import BEMBody
 from offload.bem.damping_lid import solve_exterior_with_damping_lid
+from offload.bem.frequency_grid import solve_exterior_choosing_grid
 from offload.bem.gap import gap_lid_mesh
-from offload.bem.solve import solve_exterior
-from offload.case.model import Case
+from offload.case.model import BEMLevers, Case
 from offload.errors import InputError
 from offload.motions.multi_body import coupled_raos
 from offload.seakeeping import condition_matrices, loaded_condition, vessel_model
 from offload.transfer.relative_motion import relative_motion, relative_motion_dataset
+
+LOG = logging.getLogger(__name__)
 
 
 def gap_elevation(exterior: xr.Dataset, rao: xr.DataArray) -> xr.DataArray:
@@ -59,9 +63,15 @@ def transfer_study(case: Case, name: str, *, progress: bool = True, cache_dir=No
     # the direct (potential) formulation: the indirect one is inaccurate on the flank of a gap
     # resonance (WAMIT test 19: A33 at 7 s off by 73 % indirect, 0.8 % direct; docs/validation-test19.md)
     if study.gap_points is None:
-        ext = solve_exterior(bodies, case.environment, w, b, progress=progress, cache_dir=cache_dir,
-                             method="direct", description=f"BEM {study.arrangement}")
+        ext = solve_exterior_choosing_grid(bodies, case.environment, w, b, progress=progress, cache_dir=cache_dir,
+                                           method="direct", description=f"BEM {study.arrangement}",
+                                           deep_water_kh=case.levers.deep_water_kh,
+                                           interpolation_tolerance=case.levers.interpolation_tolerance)
     else:  # the gap's free surface panelled: elevations by the direct method, optional damping lid
+        if case.levers != BEMLevers():  # its own per-frequency solver: every frequency at the true depth
+            LOG.warning("transfer.%s: the BEM levers ([frequencies] deep_water_kh, interpolation_tolerance) do "
+                        "not apply to a study with a gap line; every frequency is solved at %g m", name,
+                        case.environment.depth)
         lid = gap_lid_mesh(bodies[0], bodies[1], x_range=study.gap_lid_x_range,
                            panel_length=min(models[v].hull.panel_size for v in vessels))
         ext = solve_exterior_with_damping_lid(bodies, case.environment, w, b, lid, study.gap_lid_epsilon,

@@ -25,7 +25,7 @@ import numpy as np
 import xarray as xr
 
 from offload import __version__
-from offload.case.model import Case
+from offload.case.model import BEMLevers, Case
 from offload.errors import PhysicsWarning
 from offload.netcdf import atomic_temporary, read_dataset, write_dataset
 
@@ -33,7 +33,8 @@ from offload.netcdf import atomic_temporary, read_dataset, write_dataset
 def case_key(case: Case) -> str:
     """Key of everything a run depends on: the case's content, fidelity and the software version."""
     text = repr((case.name, case.fidelity, case.environment, case.omega.tolist(), case.wave_direction.tolist(),
-                 case.vessels, case.arrangements, case.transfer, case.sections, __version__))
+                 case.vessels, case.arrangements, case.transfer, case.sections, __version__)
+                + ((case.levers,) if case.levers != BEMLevers() else ()))  # levers off: the keys of earlier runs
     return hashlib.sha256(text.encode()).hexdigest()[:24]
 
 

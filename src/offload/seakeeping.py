@@ -12,7 +12,7 @@ import numpy as np
 import xarray as xr
 
 from offload.bem.bodies import BEMBody
-from offload.bem.solve import solve_exterior
+from offload.bem.frequency_grid import solve_exterior_choosing_grid
 from offload.case.model import Case
 from offload.geometry.hulls import HullMesh
 from offload.errors import InputError
@@ -125,9 +125,10 @@ def exterior_database(case: Case, model: VesselModel, omega=None, headings=None,
     """The vessel's exterior radiation/diffraction database (cached per frequency)."""
     w = case.omega if omega is None else np.asarray(omega, float)
     b = case.wave_direction if headings is None else np.asarray(headings, float)
-    return solve_exterior([BEMBody(model.name, model.hull.wetted, lid_mesh=model.hull.lid)], case.environment, w, b,
-                          progress=progress, cache_dir=cache_dir, use_cache=use_cache,
-                          description=f"BEM {model.name}")
+    return solve_exterior_choosing_grid(
+        [BEMBody(model.name, model.hull.wetted, lid_mesh=model.hull.lid)], case.environment, w, b,
+        interpolation_tolerance=case.levers.interpolation_tolerance, deep_water_kh=case.levers.deep_water_kh,
+        progress=progress, cache_dir=cache_dir, use_cache=use_cache, description=f"BEM {model.name}")
 
 
 def vessel_raos(case: Case, vessel: str, conditions: list[str], omega=None, headings=None, *,

@@ -28,7 +28,7 @@ from tqdm.auto import tqdm
 from offload.bem.bodies import BEMBody, capytaine_system, mesh_fingerprint
 from offload.bem.cache import FrequencyCache, content_hash, default_cache_dir
 from offload.environment import Environment
-from offload.errors import InputError
+from offload.errors import InputError, require_range
 from offload.geometry.mesh_quality import check_panel_size
 
 LOG = logging.getLogger(__name__)
@@ -37,6 +37,9 @@ LOG = logging.getLogger(__name__)
 MAX_OMEGA = 20.0
 #: The default finite-depth Green function raises for k h <= 0.1 (DESIGN.md).
 MIN_KH_FINITE_DEPTH = 0.1
+#: Allowed range of the deep-water switch's threshold k h: below 2 the wave number alone is off by
+#: more than 3.6 % (1 - tanh 2), above 20 no frequency of a practical grid would switch.
+MIN_DEEP_WATER_KH, MAX_DEEP_WATER_KH = 2.0, 20.0
 
 
 def bem_solver(method: str = "indirect") -> cpt.BEMSolver:
@@ -114,9 +117,32 @@ def check_headings(wave_direction: Sequence[float], field: str = "wave_direction
     return b
 
 
+def uses_deep_water(omega: np.ndarray | float, env: Environment, deep_water_kh: float | None) -> np.ndarray:
+    """True where a finite-depth problem at ``omega`` [rad/s] is solved as a deep-water one: the
+    switch ``deep_water_kh`` is on (not None), the depth is finite and k h >= ``deep_water_kh``
+    (k from the finite-depth dispersion relation). Where the switch applies, Capytaine's
+    infinite-depth Green function and the deep-water incident wave (k = omega^2/g) are used
+    together; they differ from the finite-depth ones by terms of order exp(-2 k h) and, for the
+    wave number, by the factor tanh(k h) (benchmarks/README.md gives the measured errors)."""
+    from offload.conventions import wavenumber
+
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    if deep_water_kh is None or np.isinf(env.depth):
+        return np.zeros(w.shape, dtype=bool)
+    return wavenumber(w, env.depth, env.g) * env.depth >= deep_water_kh
+
+
+def check_deep_water_kh(deep_water_kh: float | None, field: str = "deep_water_kh") -> float | None:
+    """Validate the deep-water switch: None (off) or a threshold k h in [MIN_DEEP_WATER_KH, MAX_DEEP_WATER_KH]."""
+    if deep_water_kh is None:
+        return None
+    return require_range(field, deep_water_kh, MIN_DEEP_WATER_KH, MAX_DEEP_WATER_KH)
+
+
 def _solve_one_frequency(solver, system, env: Environment, omega: float, headings: np.ndarray,
-                         field_points: np.ndarray | None) -> xr.Dataset:
-    common = dict(body=system, omega=omega, water_depth=env.capytaine_depth, rho=env.rho, g=env.g)
+                         field_points: np.ndarray | None, deep_water_kh: float | None = None) -> xr.Dataset:
+    depth = np.inf if uses_deep_water(omega, env, deep_water_kh)[0] else env.capytaine_depth
+    common = dict(body=system, omega=omega, water_depth=depth, rho=env.rho, g=env.g)
     problems = [cpt.RadiationProblem(radiating_dof=dof, **common) for dof in system.dofs]
     problems += [cpt.DiffractionProblem(wave_direction=float(b), **common) for b in headings]
     results = solver.solve_all(problems, progress_bar=False, _check_wavelength=False,
@@ -158,9 +184,12 @@ def _elevations(solver, results, system, env, omega, headings, points) -> xr.Dat
 
 
 def exterior_key(bodies: list[BEMBody], env: Environment, headings: np.ndarray,
-                 field_points: np.ndarray | None, method: str) -> str:
-    """The cache key of an exterior computation (everything but the frequency)."""
+                 field_points: np.ndarray | None, method: str, deep_water_kh: float | None = None) -> str:
+    """The cache key of an exterior computation (everything but the frequency). The deep-water
+    switch enters only when it is on, so the keys of existing caches stay valid."""
     parts: list = [cpt.__version__, method, "prony-fortran", env.depth, env.rho, env.g, np.asarray(headings, float)]
+    if deep_water_kh is not None and np.isfinite(env.depth):
+        parts += ["deep_water_kh", float(deep_water_kh)]
     for b in bodies:
         # a lone body's results do not depend on its name (its dofs are unprefixed): share them
         parts += [b.name if len(bodies) > 1 else "", mesh_fingerprint(b.mesh), tuple(map(float, b.position)), b.lid, b.lid_panel_size,
@@ -182,6 +211,7 @@ def solve_exterior(
     progress: bool = True,
     method: str = "indirect",
     description: str = "BEM",
+    deep_water_kh: float | None = None,
 ) -> xr.Dataset:
     """Solve the exterior radiation/diffraction problem of ``bodies`` at each frequency (SPEC S2-S3, S7).
 
@@ -196,14 +226,20 @@ def solve_exterior(
         use_cache: read and write the per-frequency cache.
         progress: show a progress bar over frequencies.
         method: Capytaine's boundary integral formulation ("indirect" or "direct").
+        deep_water_kh: the deep-water switch: at finite depth, frequencies with k h >= this value
+            are solved with the infinite-depth Green function and incident wave
+            (:func:`uses_deep_water`); None (default) = off, every frequency at the true depth.
 
     Returns:
-        The hydrodynamic database (see the module docstring), sorted by frequency.
+        The hydrodynamic database (see the module docstring), sorted by frequency; attrs
+        ``deep_water_kh`` (the threshold, -1 when off) and ``deep_water_omegas`` (the frequencies
+        solved as deep water [rad/s]).
     """
     w = check_frequencies(omega, env)
     b = check_headings(wave_direction)
     fp = None if field_points is None else np.atleast_2d(np.asarray(field_points, dtype=float))[:, :2]
-    key = exterior_key(bodies, env, b, fp, method)
+    deep_water_kh = check_deep_water_kh(deep_water_kh)
+    key = exterior_key(bodies, env, b, fp, method, deep_water_kh)
     cache = FrequencyCache(cache_dir or default_cache_dir(), key) if use_cache else None
     check_memory(bodies)
     for body in bodies:  # a warning that names the panel size needed, before any solve
@@ -218,7 +254,7 @@ def solve_exterior(
             if system is None:  # build lazily: a fully cached run never touches the BEM
                 system = capytaine_system(bodies)
                 solver = bem_solver(method)
-            ds = _solve_one_frequency(solver, system, env, float(om), b, fp)
+            ds = _solve_one_frequency(solver, system, env, float(om), b, fp, deep_water_kh)
             if cache:
                 cache.store(float(om), ds)
         parts.append(ds.drop_attrs() if hasattr(ds, "drop_attrs") else ds)
@@ -229,7 +265,8 @@ def solve_exterior(
         bem_method=method, bodies=",".join(x.name for x in bodies),
         positions=str([tuple(map(float, x.position)) for x in bodies]),
         panels=str([int(x.mesh.nb_faces) for x in bodies]), lid=str([x.lid for x in bodies]),
-        cache_key=key,
+        cache_key=key, deep_water_kh=-1.0 if deep_water_kh is None else float(deep_water_kh),
+        deep_water_omegas=out["omega"].values[uses_deep_water(out["omega"].values, env, deep_water_kh)],
     )
     return out
 

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from offload.case.studies import parse_arrangements, parse_transfer
-from offload.case.model import FIDELITY_LEVELS, Case, Condition, HullSpec, TankFilling, TankSpec, Vessel
+from offload.case.model import FIDELITY_LEVELS, BEMLevers, Case, Condition, HullSpec, TankFilling, TankSpec, Vessel
 from offload.conventions import DOFS
 from offload.environment import Environment
 from offload.errors import InputError, require_range
@@ -111,7 +111,14 @@ def _environment(t: _Table) -> Environment:
     return env
 
 
-def _frequencies(t: _Table) -> np.ndarray:
+def _frequencies(t: _Table) -> tuple[np.ndarray, BEMLevers]:
+    """The frequency grid [rad/s] and the BEM levers (``deep_water_kh``, ``interpolation_tolerance``;
+    absent = off)."""
+    from offload.bem.solve import MAX_DEEP_WATER_KH, MIN_DEEP_WATER_KH
+
+    levers = BEMLevers(deep_water_kh=t.number("deep_water_kh", None, MIN_DEEP_WATER_KH, MAX_DEEP_WATER_KH),
+                       interpolation_tolerance=t.number("interpolation_tolerance", None, 0.0, 0.5,
+                                                        low_inclusive=False))
     if t.has("values_rad_s"):
         vals = t.raw("values_rad_s")
         if not isinstance(vals, list) or not vals:
@@ -128,7 +135,7 @@ def _frequencies(t: _Table) -> np.ndarray:
     if len(np.unique(w)) != len(w):
         raise InputError(t._field("values_rad_s"), "frequencies must be distinct")
     t.finish()
-    return np.sort(w)
+    return np.sort(w), levers
 
 
 def _headings(t: _Table) -> np.ndarray:
@@ -295,7 +302,7 @@ def parse_case(data: dict, path: str = "") -> Case:
     fidelity = meta.string("fidelity", "coarse", choices=FIDELITY_LEVELS)
     meta.finish()
     env = _environment(top.table("environment", None))
-    omega = _frequencies(top.table("frequencies", None))
+    omega, levers = _frequencies(top.table("frequencies", None))
     headings = _headings(top.table("headings", None))
     vt = top.table("vessels")
     if not vt.data:
@@ -309,7 +316,7 @@ def parse_case(data: dict, path: str = "") -> Case:
     top.finish()
     return Case(name=name, environment=env, omega=omega, wave_direction=headings, fidelity=fidelity,
                 vessels=vessels, description=description, source=source, sections=sections, path=path,
-                arrangements=arrangements, transfer=transfer)
+                arrangements=arrangements, transfer=transfer, levers=levers)
 
 
 def bundled_cases() -> list[str]:

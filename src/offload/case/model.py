@@ -16,6 +16,17 @@ FIDELITY_LEVELS = ("coarse", "standard", "thesis")
 
 
 @dataclass(frozen=True)
+class BEMLevers:
+    """The exterior BEM's speed levers (issue 10), both off (None) by default: ``deep_water_kh``,
+    the k h from which a finite-depth frequency is solved as deep water
+    (:func:`offload.bem.solve.uses_deep_water`); ``interpolation_tolerance``, solve an adaptively
+    refined subset of the frequencies and interpolate (:mod:`offload.bem.frequency_grid`)."""
+
+    deep_water_kh: float | None = None
+    interpolation_tolerance: float | None = None
+
+
+@dataclass(frozen=True)
 class HullSpec:
     """A hull: ``kind`` "flng" | "lngc" | "box" (parametric, ``parameters`` override the defaults)
     or "mesh" (``mesh_file``, a wetted or closed hull mesh in the vessel axes)."""
@@ -99,6 +110,7 @@ class Case:
     path: str = ""
     arrangements: dict = field(default_factory=dict)  # name -> offload.case.studies.Arrangement
     transfer: dict = field(default_factory=dict)  # name -> offload.case.studies.TransferStudy
+    levers: BEMLevers = field(default_factory=BEMLevers)
 
     def vessel(self, name: str) -> Vessel:
         from offload.errors import InputError

@@ -1,0 +1,163 @@
+"""Benchmarks of the two BEM levers of issue 10: the deep-water switch and frequency interpolation.
+
+``deep_water``
+    the error of solving a 100 m depth problem with the infinite-depth Green function and incident
+    wave, at frequencies where k h = 3, 4, 5, 6, 8, 10, for the coarse LNGC alone and the coarse
+    tandem pair (LNGC 324.62 m behind the FLNG, direct method as ``transfer_study``): per threshold
+    the max over the frequencies with k h >= threshold of |X_deep - X_finite| / max_omega |X_finite|,
+    for added mass, damping and excitation (the complex difference counts magnitude and phase), and
+    the largest excitation phase error [rad] where |X| >= 10 % of its max. Then the time of the case's
+    frequency sweep (mpls20, 0.1-1.6 rad/s; every 4th frequency with ``--quick``) of the coarse LNGC
+    with and without the switch at k h >= ``SWEEP_KH``, and the ratio.
+``interpolation``
+    :func:`offload.bem.frequency_grid.solve_interpolated` on a 200-frequency output grid
+    (0.1-1.6 rad/s, 60 with ``--quick``) for the coarse LNGC: frequencies solved and time against
+    direct solves of the output grid (the time of the direct sweep is extrapolated from the
+    direct solves at the check frequencies, measured in the same run), and the max interpolation
+    error against direct solves at check frequencies midway between solved ones.
+
+Run: ``python -m benchmarks --only deep_water`` (or ``interpolation``), or
+``python benchmarks/bench_levers.py [--quick]``.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+
+try:
+    from benchmarks import header, quiet_capytaine, timed
+    from benchmarks.bench_bem import DEPTH, _bodies
+except ImportError:  # run as a script: python benchmarks/bench_levers.py
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parents[1]))
+    from benchmarks import header, quiet_capytaine, timed
+    from benchmarks.bench_bem import DEPTH, _bodies
+
+from offload.bem.frequency_grid import coefficient_errors
+from offload.bem.solve import solve_exterior
+from offload.conventions import wavenumber
+from offload.environment import Environment
+
+#: Thresholds k h whose error is measured (issue 10, lever a).
+THRESHOLDS = (3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 15.0, 20.0)
+#: Threshold of the timed sweep: 1 - tanh(6) = 1.2e-5, the wave-number part of the error
+#: (2.4e-4 rad of phase over 325 m at k h = 6).
+SWEEP_KH = 6.0
+#: Headings of the error measurement [rad]: head, bow-quartering and beam seas.
+HEADINGS = (np.pi, 0.75 * np.pi, 0.5 * np.pi)
+
+
+def omega_at_kh(kh: np.ndarray | float, depth: float, g: float = 9.81) -> np.ndarray:
+    """Frequency [rad/s] whose finite-depth wave number gives k h = ``kh`` (omega^2 = g k tanh(k h))."""
+    k = np.asarray(kh, float) / depth
+    return np.sqrt(g * k * np.tanh(k * depth))
+
+
+def bench_deep_water(quick: bool = False) -> dict:
+    """Lever (a): the error of the deep-water switch per threshold, and the sweep time it saves."""
+    header("L1. deep-water switch at 100 m depth: error per threshold k h, sweep time (issue 10, lever a)")
+    quiet_capytaine()
+    env = Environment(depth=DEPTH)
+    deep = Environment(depth=np.inf, rho=env.rho, g=env.g)
+    w_th = omega_at_kh(np.array(THRESHOLDS), DEPTH, env.g)
+    # two low frequencies so that each coefficient's max over the frequencies is captured
+    w = np.concatenate([[0.3, 0.45], w_th])
+    kh = wavenumber(w, DEPTH, env.g) * DEPTH
+    print("frequencies [rad/s]: " + ", ".join(f"{x:.4f} (kh {y:.2f})" for x, y in zip(w, kh)))
+    out = {}
+    for kind, method in (("lngc", "indirect"), ("tandem", "direct")):
+        bodies = _bodies(kind, "coarse", True)
+        fin = solve_exterior(bodies, env, w, HEADINGS, method=method, use_cache=False, progress=False)
+        inf = solve_exterior(bodies, deep, w, HEADINGS, method=method, use_cache=False, progress=False)
+        print(f"\n{kind} coarse ({method}): max relative error of deep water vs 100 m at k h >= threshold")
+        print(f"{'kh >=':>6} {'added mass':>11} {'damping':>11} {'excitation':>11} {'exc. phase rad':>15}")
+        rows = {}
+        for t in THRESHOLDS:
+            e = coefficient_errors(fin, inf, kh >= t - 1e-9)
+            rows[t] = e
+            print(f"{t:>6g} {e['added_mass']:>11.2e} {e['radiation_damping']:>11.2e} "
+                  f"{e['excitation_force']:>11.2e} {e['excitation_phase_rad']:>15.2e}", flush=True)
+        out[kind] = rows
+    print(f"\n(error = max over the frequencies with k h >= threshold and the non-negligible components of "
+          f"|X_deep - X_100m| / max_omega |X_100m|; the excitation's error counts magnitude and phase)")
+
+    from offload.case.load import load_case
+    from offload.seakeeping import vessel_model
+
+    case = load_case("mpls20")
+    grid = case.omega[::4] if quick else case.omega
+    model = vessel_model(case, "lngc", "coarse")
+    from offload.bem.bodies import BEMBody
+
+    bodies = [BEMBody("lngc", model.hull.wetted, lid_mesh=model.hull.lid)]
+    solve_exterior(bodies, env, grid[:1], [np.pi], use_cache=False, progress=False)  # warm-up
+    off, t_off = timed(solve_exterior, bodies, env, grid, case.wave_direction, use_cache=False, progress=False)
+    on, t_on = timed(solve_exterior, bodies, env, grid, case.wave_direction, use_cache=False, progress=False,
+                     deep_water_kh=SWEEP_KH)
+    n_deep = len(on.attrs["deep_water_omegas"])
+    e = coefficient_errors(off, on, np.ones(grid.size, bool))
+    print(f"\nsweep of the coarse LNGC, {grid.size} frequencies {grid[0]:.2f}-{grid[-1]:.2f} rad/s, "
+          f"{case.wave_direction.size} headings, 100 m: without the switch {t_off:.1f} s, with it "
+          f"(k h >= {SWEEP_KH:g}: {n_deep} of {grid.size} frequencies deep) {t_on:.1f} s, "
+          f"ratio without/with {t_off / t_on:.2f}; max relative error over the sweep: added mass "
+          f"{e['added_mass']:.1e}, damping {e['radiation_damping']:.1e}, excitation {e['excitation_force']:.1e}")
+    out["sweep_ratio"] = t_off / t_on
+    return out
+
+
+def bench_interpolation(quick: bool = False) -> dict:
+    """Lever (b): solves and time of an interpolated 200-frequency grid vs direct solves; the error."""
+    from offload.bem.frequency_grid import DEFAULT_TOLERANCE, solve_interpolated
+
+    header("L2. frequency-grid interpolation of the coarse LNGC exterior, 100 m depth (issue 10, lever b)")
+    quiet_capytaine()
+    import tempfile
+
+    env = Environment(depth=DEPTH)
+    bodies = _bodies("lngc", "coarse", True)
+    grid = np.linspace(0.1, 1.6, 60 if quick else 200)
+    headings = (np.pi, 0.75 * np.pi, 0.5 * np.pi)
+    with tempfile.TemporaryDirectory() as cache:
+        t0 = time.perf_counter()
+        ds = solve_interpolated(bodies, env, grid, headings, tolerance=DEFAULT_TOLERANCE, cache_dir=cache,
+                                progress=False)
+        t_interp = time.perf_counter() - t0
+    solved = ds["omega"].values[ds["solved"].values]
+    # check frequencies: midway between consecutive solved ones (the worst place for an interpolant)
+    mids = 0.5 * (solved[1:] + solved[:-1])
+    step = max(1, mids.size // (6 if quick else 12))
+    check = mids[::step]
+    direct, t_direct = timed(solve_exterior, bodies, env, check, headings, use_cache=False, progress=False)
+    from offload.bem.frequency_grid import interpolate_onto
+
+    approx = interpolate_onto(ds.sel(omega=solved), check, bodies, env)
+    flagged = np.asarray(ds.attrs["flagged_intervals"]).reshape(-1, 2)
+    away = np.ones(check.size, bool)
+    for lo, hi in flagged:
+        away &= ~((check >= lo) & (check <= hi))
+    e = coefficient_errors(direct, approx, away)
+    t_full = t_direct / check.size * grid.size
+    print(f"output grid {grid.size} frequencies {grid[0]:g}-{grid[-1]:g} rad/s, {len(headings)} headings, "
+          f"tolerance {DEFAULT_TOLERANCE:g}: {solved.size} frequencies solved ({solved.size / grid.size:.0%}), "
+          f"{len(flagged)} flagged intervals, in {t_interp:.1f} s; direct solves at {check.size} check "
+          f"frequencies {t_direct:.1f} s, i.e. {t_full:.0f} s for the output grid: ratio direct/interpolated "
+          f"{t_full / t_interp:.2f}")
+    print(f"max relative error at the check frequencies (away from flagged intervals): added mass "
+          f"{e['added_mass']:.2e}, damping {e['radiation_damping']:.2e}, excitation {e['excitation_force']:.2e} "
+          f"(phase {e['excitation_phase_rad']:.1e} rad); estimated max {float(ds['interpolation_error'].max()):.2e}")
+    return dict(solved=int(solved.size), ratio=t_full / t_interp, **e)
+
+
+BENCHMARKS = {"deep_water": bench_deep_water, "interpolation": bench_interpolation}
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = sys.argv[1:] if argv is None else argv
+    for fn in BENCHMARKS.values():
+        fn("--quick" in args)
+
+
+if __name__ == "__main__":
+    main()
