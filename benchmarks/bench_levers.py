@@ -2,7 +2,7 @@
 
 ``deep_water``
     the error of solving a 100 m depth problem with the infinite-depth Green function and incident
-    wave, at frequencies where k h = 3, 4, 5, 6, 8, 10, for the coarse LNGC alone and the coarse
+    wave, at frequencies where k h = 3, 4, 5, 6, 8, 10, 15, 20, for the coarse LNGC alone and the coarse
     tandem pair (LNGC 324.62 m behind the FLNG, direct method as ``transfer_study``): per threshold
     the max over the frequencies with k h >= threshold of |X_deep - X_finite| / max_omega |X_finite|,
     for added mass, damping and excitation (the complex difference counts magnitude and phase), and
@@ -11,10 +11,11 @@
     with and without the switch at k h >= ``SWEEP_KH``, and the ratio.
 ``interpolation``
     :func:`offload.bem.frequency_grid.solve_interpolated` on a 200-frequency output grid
-    (0.1-1.6 rad/s, 60 with ``--quick``) for the coarse LNGC: frequencies solved and time against
-    direct solves of the output grid (the time of the direct sweep is extrapolated from the
-    direct solves at the check frequencies, measured in the same run), and the max interpolation
-    error against direct solves at check frequencies midway between solved ones.
+    (0.1-1.6 rad/s, 60 with ``--quick``) and on the bundled case's 46 frequencies, for the coarse
+    LNGC: frequencies solved (below and above the highest frequency the coarse mesh resolves) and
+    time against direct solves of the output grid (the time of the direct sweep is extrapolated
+    from the direct solves at the check frequencies, measured in the same run), and the max
+    interpolation error against direct solves at check frequencies midway between solved ones.
 
 Run: ``python -m benchmarks --only deep_water`` (or ``interpolation``), or
 ``python benchmarks/bench_levers.py [--quick]``.
@@ -108,8 +109,12 @@ def bench_deep_water(quick: bool = False) -> dict:
 
 
 def bench_interpolation(quick: bool = False) -> dict:
-    """Lever (b): solves and time of an interpolated 200-frequency grid vs direct solves; the error."""
-    from offload.bem.frequency_grid import DEFAULT_TOLERANCE, solve_interpolated
+    """Lever (b): solves and time of an interpolated grid vs direct solves; the error at check
+    frequencies. Two output grids: 200 frequencies 0.1-1.6 rad/s (60 with ``--quick``) and the
+    bundled case's (mpls20, 46)."""
+    from offload.bem.frequency_grid import DEFAULT_TOLERANCE, interpolate_onto, solve_interpolated
+    from offload.case.load import load_case
+    from offload.geometry.mesh_quality import PANELS_PER_WAVELENGTH, check_mesh
 
     header("L2. frequency-grid interpolation of the coarse LNGC exterior, 100 m depth (issue 10, lever b)")
     quiet_capytaine()
@@ -117,37 +122,49 @@ def bench_interpolation(quick: bool = False) -> dict:
 
     env = Environment(depth=DEPTH)
     bodies = _bodies("lngc", "coarse", True)
-    grid = np.linspace(0.1, 1.6, 60 if quick else 200)
     headings = (np.pi, 0.75 * np.pi, 0.5 * np.pi)
-    with tempfile.TemporaryDirectory() as cache:
-        t0 = time.perf_counter()
-        ds = solve_interpolated(bodies, env, grid, headings, tolerance=DEFAULT_TOLERANCE, cache_dir=cache,
-                                progress=False)
-        t_interp = time.perf_counter() - t0
-    solved = ds["omega"].values[ds["solved"].values]
-    # check frequencies: midway between consecutive solved ones (the worst place for an interpolant)
-    mids = 0.5 * (solved[1:] + solved[:-1])
-    step = max(1, mids.size // (6 if quick else 12))
-    check = mids[::step]
-    direct, t_direct = timed(solve_exterior, bodies, env, check, headings, use_cache=False, progress=False)
-    from offload.bem.frequency_grid import interpolate_onto
-
-    approx = interpolate_onto(ds.sel(omega=solved), check, bodies, env)
-    flagged = np.asarray(ds.attrs["flagged_intervals"]).reshape(-1, 2)
-    away = np.ones(check.size, bool)
-    for lo, hi in flagged:
-        away &= ~((check >= lo) & (check <= hi))
-    e = coefficient_errors(direct, approx, away)
-    t_full = t_direct / check.size * grid.size
-    print(f"output grid {grid.size} frequencies {grid[0]:g}-{grid[-1]:g} rad/s, {len(headings)} headings, "
-          f"tolerance {DEFAULT_TOLERANCE:g}: {solved.size} frequencies solved ({solved.size / grid.size:.0%}), "
-          f"{len(flagged)} flagged intervals, in {t_interp:.1f} s; direct solves at {check.size} check "
-          f"frequencies {t_direct:.1f} s, i.e. {t_full:.0f} s for the output grid: ratio direct/interpolated "
-          f"{t_full / t_interp:.2f}")
-    print(f"max relative error at the check frequencies (away from flagged intervals): added mass "
-          f"{e['added_mass']:.2e}, damping {e['radiation_damping']:.2e}, excitation {e['excitation_force']:.2e} "
-          f"(phase {e['excitation_phase_rad']:.1e} rad); estimated max {float(ds['interpolation_error'].max()):.2e}")
-    return dict(solved=int(solved.size), ratio=t_full / t_interp, **e)
+    grids = {"fine": np.linspace(0.1, 1.6, 60 if quick else 200), "mpls20": load_case("mpls20").omega}
+    # the highest frequency the coarse mesh resolves: panels <= wavelength / 6 (mesh_quality)
+    fine = grids["fine"]
+    panel = check_mesh(bodies[0].mesh, free_surface=None).max_panel_size
+    resolved = 2 * np.pi / wavenumber(fine, env.depth, env.g) / PANELS_PER_WAVELENGTH >= panel
+    w_mesh = fine[resolved].max() if resolved.any() else fine[0]
+    out = {}
+    for label, grid in grids.items():
+        with tempfile.TemporaryDirectory() as cache:
+            t0 = time.perf_counter()
+            ds = solve_interpolated(bodies, env, grid, headings, tolerance=DEFAULT_TOLERANCE, cache_dir=cache,
+                                    progress=False)
+            t_interp = time.perf_counter() - t0
+        solved = ds["omega"].values[ds["solved"].values]
+        # check frequencies: unsolved output frequencies nearest the middle of solved intervals
+        inside = [grid[(grid > lo) & (grid < hi)] for lo, hi in zip(solved[:-1], solved[1:])]
+        mids = np.array([x[np.argmin(np.abs(x - x.mean()))] for x in inside if x.size])
+        check = mids[::max(1, mids.size // (6 if quick else 12))]
+        direct, t_direct = timed(solve_exterior, bodies, env, check, headings, use_cache=False, progress=False)
+        approx = interpolate_onto(ds.sel(omega=solved), check, bodies, env)
+        flagged = np.asarray(ds.attrs["flagged_intervals"]).reshape(-1, 2)
+        away = np.ones(check.size, bool)
+        for lo, hi in flagged:
+            away &= ~((check >= lo) & (check <= hi))
+        e = coefficient_errors(direct, approx, away, scale=ds)
+        t_full = t_direct / check.size * grid.size
+        low = grid <= w_mesh
+        print(f"{label}: output grid {grid.size} frequencies {grid[0]:g}-{grid[-1]:g} rad/s, {len(headings)} "
+              f"headings, tolerance {DEFAULT_TOLERANCE:g}: {solved.size} frequencies solved "
+              f"({solved.size / grid.size:.0%}; {np.isin(grid[low], solved).sum()} of {low.sum()} up to "
+              f"{w_mesh:.2f} rad/s, where the coarse mesh resolves the waves, {np.isin(grid[~low], solved).sum()} of "
+              f"{(~low).sum()} above), {len(flagged)} flagged intervals from {flagged.min() if flagged.size else 0:.2f} "
+              f"rad/s, in {t_interp:.1f} s; direct solves at {check.size} check frequencies {t_direct:.1f} s, i.e. "
+              f"{t_full:.0f} s for the output grid: ratio direct/interpolated {t_full / t_interp:.2f}")
+        print(f"    max relative error at the {away.sum()} check frequencies away from flagged intervals: added mass "
+              f"{e['added_mass']:.2e}, damping {e['radiation_damping']:.2e}, excitation {e['excitation_force']:.2e} "
+              f"(phase {e['excitation_phase_rad']:.1e} rad); estimated max {float(ds['interpolation_error'].max()):.2e}",
+              flush=True)
+        out[label] = dict(solved=int(solved.size), ratio=t_full / t_interp, **e)
+    print("(error relative to each coefficient's max over the output grid; the estimate is that of the "
+          "coarser interpolant of each interval, an upper estimate)")
+    return out
 
 
 BENCHMARKS = {"deep_water": bench_deep_water, "interpolation": bench_interpolation}
