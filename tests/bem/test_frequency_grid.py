@@ -32,9 +32,9 @@ def test_phase_is_that_of_a_translated_body():
     # moving a body by (x, 0) multiplies its Froude-Krylov and diffraction forces by exactly the
     # incident-wave phase there (the BEM problem is the same, seen from a shifted origin); 1e-6
     # relative is far above round-off of the translated panel coordinates and far below any
-    # mis-signed or mis-scaled phase (k x = 4-14 rad here). Both bodies off the origin: Capytaine
-    # 3.0's translated() returns a plain Mesh (the y = 0 symmetry is dropped), whose full-matrix
-    # solve differs from the symmetric one at the origin by ~5e-5.
+    # mis-signed or mis-scaled phase (k x = 4-14 rad here). Both bodies off the origin: this
+    # cylinder mesh is symmetric about x = 0 (yOz), which a shift along x breaks, and the
+    # full-matrix solve differs from the symmetric one at the origin by ~5e-5.
     w, beta = np.array([0.9, 1.3]), np.array([0.25 * np.pi, np.pi])
     near = [BEMBody("c", MESH, (10.0, 0.0, 0.0), lid=False)]
     away = [BEMBody("c", MESH, (-80.0, 0.0, 0.0), lid=False)]

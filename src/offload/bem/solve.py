@@ -122,8 +122,10 @@ def uses_deep_water(omega: np.ndarray | float, env: Environment, deep_water_kh: 
     switch ``deep_water_kh`` is on (not None), the depth is finite and k h >= ``deep_water_kh``
     (k from the finite-depth dispersion relation). Where the switch applies, Capytaine's
     infinite-depth Green function and the deep-water incident wave (k = omega^2/g) are used
-    together; they differ from the finite-depth ones by terms of order exp(-2 k h) and, for the
-    wave number, by the factor tanh(k h) (benchmarks/README.md gives the measured errors)."""
+    together. The wave terms they neglect are of order exp(-2 k h), the wave number is off by the
+    factor tanh(k h); measured against Capytaine's finite-depth Green function the differences
+    are larger and stop falling beyond k h ~ 5 (docs/bem-levers.md), which is why it is off by
+    default."""
     from offload.conventions import wavenumber
 
     w = np.atleast_1d(np.asarray(omega, dtype=float))
