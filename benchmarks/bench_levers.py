@@ -13,9 +13,9 @@
     :func:`offload.bem.frequency_grid.solve_interpolated` on a 200-frequency output grid
     (0.1-1.6 rad/s, 60 with ``--quick``) and on the bundled case's 46 frequencies, for the coarse
     LNGC: frequencies solved (below and above the highest frequency the coarse mesh resolves) and
-    time against direct solves of the output grid (the time of the direct sweep is extrapolated
-    from the direct solves at the check frequencies, measured in the same run), and the max
-    interpolation error against direct solves at check frequencies midway between solved ones.
+    time against the direct sweep of the output grid (both through a fresh per-frequency cache,
+    as in a run), and the max interpolation error against the direct solves at every interpolated
+    frequency (away from flagged intervals, and including them).
 
 Run: ``python -m benchmarks --only deep_water`` (or ``interpolation``), or
 ``python benchmarks/bench_levers.py [--quick]``.
@@ -112,7 +112,7 @@ def bench_interpolation(quick: bool = False) -> dict:
     """Lever (b): solves and time of an interpolated grid vs direct solves; the error at check
     frequencies. Two output grids: 200 frequencies 0.1-1.6 rad/s (60 with ``--quick``) and the
     bundled case's (mpls20, 46)."""
-    from offload.bem.frequency_grid import DEFAULT_TOLERANCE, interpolate_onto, solve_interpolated
+    from offload.bem.frequency_grid import DEFAULT_TOLERANCE, solve_interpolated
     from offload.case.load import load_case
     from offload.geometry.mesh_quality import PANELS_PER_WAVELENGTH, check_mesh
 
@@ -136,34 +136,41 @@ def bench_interpolation(quick: bool = False) -> dict:
             ds = solve_interpolated(bodies, env, grid, headings, tolerance=DEFAULT_TOLERANCE, cache_dir=cache,
                                     progress=False)
             t_interp = time.perf_counter() - t0
-        solved = ds["omega"].values[ds["solved"].values]
-        # check frequencies: unsolved output frequencies nearest the middle of solved intervals
-        inside = [grid[(grid > lo) & (grid < hi)] for lo, hi in zip(solved[:-1], solved[1:])]
-        mids = np.array([x[np.argmin(np.abs(x - x.mean()))] for x in inside if x.size])
-        check = mids[::max(1, mids.size // (6 if quick else 12))]
-        direct, t_direct = timed(solve_exterior, bodies, env, check, headings, use_cache=False, progress=False)
-        approx = interpolate_onto(ds.sel(omega=solved), check, bodies, env)
+        is_solved = ds["solved"].values
+        if is_solved.all():
+            print(f"{label}: output grid {grid.size} frequencies {grid[0]:g}-{grid[-1]:g} rad/s: every frequency "
+                  f"solved (the grid is no finer than the tolerance needs), in {t_interp:.1f} s: nothing saved")
+            out[label] = dict(solved=int(is_solved.sum()), ratio=1.0)
+            continue
+        # the direct sweep of the whole output grid, through the cache as the interpolated one
+        with tempfile.TemporaryDirectory() as cache:
+            direct, t_direct = timed(solve_exterior, bodies, env, grid, headings, cache_dir=cache, progress=False)
         flagged = np.asarray(ds.attrs["flagged_intervals"]).reshape(-1, 2)
-        away = np.ones(check.size, bool)
+        away = np.ones(grid.size, bool)
         for lo, hi in flagged:
-            away &= ~((check >= lo) & (check <= hi))
-        e = coefficient_errors(direct, approx, away, scale=ds)
-        t_full = t_direct / check.size * grid.size
+            away &= ~((grid >= lo) & (grid <= hi))
+        e = coefficient_errors(direct, ds, ~is_solved & away, scale=direct)
+        e_all = coefficient_errors(direct, ds, ~is_solved, scale=direct)
         low = grid <= w_mesh
+        e_low = coefficient_errors(direct, ds, ~is_solved & low, scale=direct)
+        n = int(is_solved.sum())
         print(f"{label}: output grid {grid.size} frequencies {grid[0]:g}-{grid[-1]:g} rad/s, {len(headings)} "
-              f"headings, tolerance {DEFAULT_TOLERANCE:g}: {solved.size} frequencies solved "
-              f"({solved.size / grid.size:.0%}; {np.isin(grid[low], solved).sum()} of {low.sum()} up to "
-              f"{w_mesh:.2f} rad/s, where the coarse mesh resolves the waves, {np.isin(grid[~low], solved).sum()} of "
-              f"{(~low).sum()} above), {len(flagged)} flagged intervals from {flagged.min() if flagged.size else 0:.2f} "
-              f"rad/s, in {t_interp:.1f} s; direct solves at {check.size} check frequencies {t_direct:.1f} s, i.e. "
-              f"{t_full:.0f} s for the output grid: ratio direct/interpolated {t_full / t_interp:.2f}")
-        print(f"    max relative error at the {away.sum()} check frequencies away from flagged intervals: added mass "
-              f"{e['added_mass']:.2e}, damping {e['radiation_damping']:.2e}, excitation {e['excitation_force']:.2e} "
-              f"(phase {e['excitation_phase_rad']:.1e} rad); estimated max {float(ds['interpolation_error'].max()):.2e}",
-              flush=True)
-        out[label] = dict(solved=int(solved.size), ratio=t_full / t_interp, **e)
+              f"headings, tolerance {DEFAULT_TOLERANCE:g}: {n} frequencies solved ({n / grid.size:.0%}; "
+              f"{is_solved[low].sum()} of {low.sum()} up to {w_mesh:.2f} rad/s, where the coarse mesh resolves the "
+              f"waves, {is_solved[~low].sum()} of {(~low).sum()} above), {len(flagged)} flagged intervals from "
+              f"{flagged.min() if flagged.size else 0:.2f} rad/s, in {t_interp:.1f} s; direct sweep of the output "
+              f"grid {t_direct:.1f} s: ratio direct/interpolated {t_direct / t_interp:.2f} in time, "
+              f"{grid.size / n:.2f} in solves")
+        print(f"    max relative error at the {int((~is_solved & away).sum())} interpolated frequencies away from "
+              f"flagged intervals: added mass {e['added_mass']:.2e}, damping {e['radiation_damping']:.2e}, "
+              f"excitation {e['excitation_force']:.2e} (phase {e['excitation_phase_rad']:.1e} rad); estimated max "
+              f"{float(ds['interpolation_error'].where(away).max()):.2e}; up to {w_mesh:.2f} rad/s: "
+              f"{max(e_low['added_mass'], e_low['radiation_damping'], e_low['excitation_force']):.2e}; all "
+              f"interpolated frequencies, flagged intervals included: "
+              f"{max(e_all['added_mass'], e_all['radiation_damping'], e_all['excitation_force']):.2e}", flush=True)
+        out[label] = dict(solved=n, ratio=t_direct / t_interp, **e)
     print("(error relative to each coefficient's max over the output grid; the estimate is that of the "
-          "coarser interpolant of each interval, an upper estimate)")
+          "coarser interpolant of each interval, measured at one point: not a bound)")
     return out
 
 

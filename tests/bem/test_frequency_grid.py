@@ -74,9 +74,11 @@ def test_interpolated_within_one_percent_of_direct_solves(tmp_path):
     assert check.size >= 5
     direct = solve_exterior(bodies, ENV, check, beta, use_cache=False, progress=False)
     err = coefficient_errors(direct, ds.sel(omega=check), scale=ds)
-    assert max(err["added_mass"], err["radiation_damping"], err["excitation_force"]) < 0.01, err
-    # the estimate bounds the error it estimates (it is that of the coarser interpolant)
-    assert max(err.values()) <= max(0.01, float(ds["interpolation_error"].max()))
+    worst = max(err["added_mass"], err["radiation_damping"], err["excitation_force"])
+    assert worst < 0.01, err
+    # the estimate (that of the coarser interpolant, at one point per interval) is not a bound but
+    # of the error's size: measured 1.95e-3 against a largest estimate of 1.72e-3
+    assert 0.0 < worst <= 3.0 * float(ds["interpolation_error"].max())
     # solved frequencies are the direct solves themselves (read back from the shared cache)
     again = solve_exterior(bodies, ENV, solved, beta, cache_dir=tmp_path, progress=False)
     assert np.array_equal(again["added_mass"].values, ds["added_mass"].sel(omega=solved).values)

@@ -16,9 +16,11 @@ interval's midpoint is solved and compared with the interpolant built without it
 (each component relative to its own max over the solved frequencies, as the tolerance of issue 10
 is stated). If e > ``tolerance`` both halves are refined in turn; an interval that still fails
 after ``max_refinements`` halvings is flagged as a resonance and every output frequency inside it
-is solved. The solved midpoint becomes a node, so the estimate is that of the coarser interpolant:
-an upper estimate of the final error (for a smooth function a cubic spline's error falls about
-16-fold when the spacing halves).
+is solved. The solved midpoint becomes a node, so the estimate is that of the coarser interpolant
+(for a smooth function a cubic spline's error falls about 16-fold when the spacing halves); it is
+measured at one point per interval and does not bound the error where the data are rough (coarse
+LNGC above the frequencies its mesh resolves: largest estimate 3.6e-3, largest error 9.3e-3;
+docs/bem-levers.md).
 
 The incident-wave phase: the Froude-Krylov and diffraction forces on a body whose reference point
 is at (x_b, y_b) carry the phase of the incident wave there, exp(i k (x_b cos beta + y_b sin beta))
@@ -53,8 +55,8 @@ DEFAULT_TOLERANCE = 0.005
 DEFAULT_INITIAL_COUNT = 12
 #: Halvings of an initial interval before it is flagged as a resonance.
 DEFAULT_MAX_REFINEMENTS = 3
-#: A component whose max over frequency is below this share of its dof scale is a numerical zero
-#: (a symmetry-forbidden coupling): its relative error means nothing and is not counted.
+#: A component whose max over frequency is below this share of the largest of its kind (rotations
+#: weighted by a length) is a numerical zero: its relative error means nothing and is not counted.
 NEGLIGIBLE = 1e-3
 
 MATRIX_DIMS = ("omega", "influenced_dof", "radiating_dof")
@@ -78,17 +80,30 @@ def incident_phase(omega: np.ndarray, wave_direction: np.ndarray, influenced_dof
     return np.exp(1j * k[:, None, None] * path[None])
 
 
-def _significant(x: np.ndarray, kind: str) -> np.ndarray:
-    """Components whose max over frequency (axis 0) is not a numerical zero: a (6N x 6N) matrix
-    component against sqrt(max|A_ii| max|A_jj|), a force (heading, dof) against the dof's max over
-    headings."""
+def _rotation_weights(peak_diagonal: np.ndarray, dofs: Sequence[str]) -> np.ndarray:
+    """Per-dof weight that makes coefficients of rotations comparable with those of translations:
+    1 for a translation, L for a rotation, with L^2 = the largest rotational diagonal over the
+    largest translational one (a length squared: kg m^2 / kg)."""
+    rot = np.array([str(d).split("__")[-1] in ("Roll", "Pitch", "Yaw") for d in dofs])
+    if rot.all() or not rot.any():
+        return np.ones(len(dofs))
+    length = np.sqrt(peak_diagonal[rot].max() / max(peak_diagonal[~rot].max(), np.finfo(float).tiny))
+    return np.where(rot, length, 1.0)
+
+
+def _significant(x: np.ndarray, kind: str, influenced: Sequence[str], matrix_peak: np.ndarray) -> np.ndarray:
+    """Components whose max over frequency (axis 0) is not a numerical zero (a symmetry-forbidden
+    coupling, or the yaw of an axisymmetric body): compared with ``NEGLIGIBLE`` times the largest
+    coefficient of the same kind, rotations weighted by :func:`_rotation_weights` (from the
+    ``matrix_peak`` diagonal, the added mass's max over frequency). ``x``: (omega, dof, dof) for a
+    matrix, (omega, heading, dof) for a force."""
     peak = np.abs(x).max(axis=0)
+    w = _rotation_weights(np.abs(np.diagonal(matrix_peak)), influenced)
     if kind == "matrix":
-        d = np.sqrt(np.diagonal(peak))
-        scale = np.outer(d, d)
+        weighted = peak / np.outer(w, w)
     else:
-        scale = np.broadcast_to(peak.max(axis=0, keepdims=True), peak.shape)
-    return peak > NEGLIGIBLE * scale
+        weighted = peak / w[None, :]
+    return weighted > NEGLIGIBLE * weighted.max()
 
 
 def coefficient_errors(reference: xr.Dataset, other: xr.Dataset, omega_mask: np.ndarray | None = None,
@@ -100,6 +115,8 @@ def coefficient_errors(reference: xr.Dataset, other: xr.Dataset, omega_mask: np.
     excitation where |reference| >= 10 % of its max. The complex difference counts magnitude and
     phase errors together."""
     scale = reference if scale is None else scale
+    dofs = [str(d) for d in scale["influenced_dof"].values]
+    added_mass_peak = np.abs(scale["added_mass"].transpose(*MATRIX_DIMS).values).max(axis=0)
     mask = np.ones(reference.sizes["omega"], bool) if omega_mask is None else np.asarray(omega_mask, bool)
     out = {}
     for name, kind, dims in (("added_mass", "matrix", MATRIX_DIMS), ("radiation_damping", "matrix", MATRIX_DIMS),
@@ -107,7 +124,7 @@ def coefficient_errors(reference: xr.Dataset, other: xr.Dataset, omega_mask: np.
         ref = reference[name].transpose(*dims).values[mask]
         oth = other[name].transpose(*dims).values[mask]
         s = scale[name].transpose(*dims).values
-        sig = _significant(s, kind)
+        sig = _significant(s, kind, dofs, added_mass_peak)
         peak = np.abs(s).max(axis=0)
         rel = np.abs(oth - ref) / np.where(peak > 0, peak, 1.0)
         out[name] = float(rel[:, sig].max()) if mask.any() else 0.0
