@@ -19,7 +19,7 @@ after ``max_refinements`` halvings is flagged as a resonance and every output fr
 is solved. The solved midpoint becomes a node, so the estimate is that of the coarser interpolant
 (for a smooth function a cubic spline's error falls about 16-fold when the spacing halves); it is
 measured at one point per interval and does not bound the error where the data are rough (coarse
-LNGC above the frequencies its mesh resolves: largest estimate 3.6e-3, largest error 9.3e-3;
+LNGC above the frequencies its mesh resolves: largest estimate 4.2e-3, largest error 1.9e-2;
 docs/bem-levers.md).
 
 The incident-wave phase: the Froude-Krylov and diffraction forces on a body whose reference point
