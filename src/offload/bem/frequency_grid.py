@@ -48,9 +48,10 @@ from offload.conventions import wavenumber
 from offload.environment import Environment
 from offload.errors import require_range
 
-#: Tolerance of the error estimate: half the 1 % issue 10 allows, as a margin for the estimate
-#: being measured at one point per interval.
-DEFAULT_TOLERANCE = 0.005
+#: Tolerance of the error estimate. The estimate is measured at one point per interval and was
+#: up to 4.5 times below the true error on the coarse LNGC (1.9e-2 at 0.005, docs/bem-levers.md);
+#: at 0.0025 the largest error on that 200-frequency grid was 0.57 %, within issue 10's 1 %.
+DEFAULT_TOLERANCE = 0.0025
 #: Solved frequencies to start with, spread evenly over the output grid's indices.
 DEFAULT_INITIAL_COUNT = 12
 #: Halvings of an initial interval before it is flagged as a resonance.
