@@ -13,7 +13,7 @@ import numpy as np
 import xarray as xr
 
 from offload.bem.bodies import BEMBody
-from offload.bem.solve import solve_exterior
+from offload.bem.frequency_grid import solve_exterior_choosing_grid
 from offload.case.model import Case
 from offload.geometry.hulls import HullMesh
 from offload.errors import InputError
@@ -127,9 +127,11 @@ def exterior_database(case: Case, model: VesselModel, omega=None, headings=None,
     on ``executor`` if given, :func:`offload.bem.solve.solve_exterior`)."""
     w = case.omega if omega is None else np.asarray(omega, float)
     b = case.wave_direction if headings is None else np.asarray(headings, float)
-    return solve_exterior([BEMBody(model.name, model.hull.wetted, lid_mesh=model.hull.lid)], case.environment, w, b,
-                          progress=progress, cache_dir=cache_dir, use_cache=use_cache,
-                          description=f"BEM {model.name}", executor=executor)
+    return solve_exterior_choosing_grid(
+        [BEMBody(model.name, model.hull.wetted, lid_mesh=model.hull.lid)], case.environment, w, b,
+        interpolation_tolerance=case.levers.interpolation_tolerance, deep_water_kh=case.levers.deep_water_kh,
+        progress=progress, cache_dir=cache_dir, use_cache=use_cache, description=f"BEM {model.name}",
+        executor=executor)
 
 
 def vessel_raos(case: Case, vessel: str, conditions: list[str], omega=None, headings=None, *,
