@@ -24,7 +24,7 @@ def small_run(tmp_path_factory) -> Path:
 @pytest.fixture(scope="session")
 def dask_scheduler() -> Iterator[str]:
     """Address of a local Dask cluster: two single-threaded worker processes on this machine
-    (no dashboard, loopback only). Dask's nanny would set the thread variables to 1 in the workers;
+    (dashboard on a free port, loopback only). Dask's nanny would set the thread variables to 1 in the workers;
     here they inherit this process's, so that both sides run the same threads (bit-identical BEM)."""
     import dask
     from distributed import LocalCluster
@@ -34,7 +34,7 @@ def dask_scheduler() -> Iterator[str]:
     inherit = {f"distributed.nanny.pre-spawn-environ.{k}": None for k in THREAD_VARIABLES}
     with dask.config.set(inherit):
         cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                               dashboard_address=None)
+                               dashboard_address=":0")
     try:
         yield cluster.scheduler_address
     finally:

@@ -58,7 +58,7 @@ def test_unreachable_scheduler_is_an_input_error_within_the_timeout():
 def test_scheduler_without_workers_is_an_input_error():
     from distributed import LocalCluster
 
-    with LocalCluster(n_workers=0, processes=True, dashboard_address=None, host="127.0.0.1") as cluster:
+    with LocalCluster(n_workers=0, processes=True, dashboard_address=":0", host="127.0.0.1") as cluster:
         with pytest.raises(InputError, match="no worker"), cluster_executor(cluster.scheduler_address, timeout=1.0):
             pass
 
