@@ -54,7 +54,9 @@ def thread_counts() -> str:
                 return int(value)
         return None
 
-    omp = count("OMP_NUM_THREADS") or len(os.sched_getaffinity(0))
+    # sched_getaffinity (the cores this process may use) is Linux-only
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    omp = count("OMP_NUM_THREADS") or cores
     blas = count("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS") or omp
     return f"OpenMP {omp}, BLAS {blas}"
 

@@ -147,3 +147,20 @@ def test_bad_settings_are_refused_before_any_solve():
                       (dict(max_refinements=11), "max_refinements")):
         with pytest.raises(InputError, match=field):
             solve_interpolated(bodies, ENV, [0.5, 1.0], [0.0], progress=False, use_cache=False, **kw)
+
+
+def test_phase_follows_the_wave_number_each_frequency_is_solved_with():
+    """With the deep-water switch on, frequencies at k h >= the threshold are solved with the deep-water
+    incident wave (k = omega^2/g), so their phase must be divided out with it: otherwise the
+    interpolated curve jumps at the switch (k_fin (1 - tanh k h) x, 0.05 rad at kh = 3 for 325 m)."""
+    mesh = cpt.mesh_vertical_cylinder(radius=2.0, length=4.0, center=(0, 0, -2.0), resolution=(2, 8, 4))
+    body = BEMBody("b", mesh, position=(325.0, 0.0, 0.0))
+    w = np.array([0.2, 0.5, 1.0, 1.5])  # k h = 0.12 ... 6.9 at 30 m
+    kfin = wavenumber(w, ENV.depth, ENV.g)
+    deep = kfin * ENV.depth >= 3.0
+    assert deep.any() and not deep.all()
+    got = incident_phase(w, np.array([0.0]), ["Surge"], [body], ENV, deep_water_kh=3.0)[:, 0, 0]
+    k = np.where(deep, w**2 / ENV.g, kfin)
+    np.testing.assert_allclose(got, np.exp(1j * k * 325.0), rtol=0, atol=1e-12)
+    off = incident_phase(w, np.array([0.0]), ["Surge"], [body], ENV)[:, 0, 0]
+    np.testing.assert_allclose(off, np.exp(1j * kfin * 325.0), rtol=0, atol=1e-12)

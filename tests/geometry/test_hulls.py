@@ -59,10 +59,10 @@ def test_table_1_2_at_every_fidelity(hulls, kind, fidelity):
     # displacement: the spec asks for 1 %; the tuning reaches 1e-6, independent of the fidelity
     assert p.displacement == pytest.approx(ref["displacement"], rel=1e-5)
     # independent check of the wetted volume with Capytaine's own hydrostatics (panel centres and
-    # normals instead of the bilinear-patch integral): within the spec's 1 % (0.53 % on the warped
-    # coarse panels of the LNGC's V-shaped ends)
+    # normals instead of the bilinear-patch integral): within 0.7 % (0.53 % measured on the warped
+    # coarse panels of the LNGC's V-shaped ends, below 0.5 % otherwise)
     body = cpt.FloatingBody(mesh=hm.wetted)
-    assert body.disp_volume == pytest.approx(ref["displacement"], rel=1e-2)
+    assert body.disp_volume == pytest.approx(ref["displacement"], rel=7e-3)
     assert body.waterplane_area == pytest.approx(p.waterplane_area, rel=5e-3)
 
 

@@ -58,7 +58,7 @@ def test_cli_stability_json_and_plot(tmp_path):
     # 1e-6: the free surfaces are cut at the solved equilibrium (draft and trim converged to about
     # 1e-8 m), not exactly at the upright filling height
     assert d["free_surface_correction_m"] == pytest.approx(gg, rel=1e-6)
-    assert d["gm0_corrected_m"] == pytest.approx(d["gm0_m"] - d["free_surface_correction_m"], rel=1e-12)
+    assert d["gm0_corrected_m"] == pytest.approx(d["gm0_m"] - gg, rel=1e-6)
     assert len(d["heel_deg"]) == len(d["gz_m"]) == len(d["gz_no_free_surface_m"])
     assert d["angle_max_gz_deg"] < d["without_free_surface"]["angle_max_gz_deg"]
     assert set(d["imo_criteria"]) >= {"area_0_30", "area_0_40", "area_30_40", "gz_at_30_or_more",

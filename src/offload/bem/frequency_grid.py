@@ -69,11 +69,14 @@ FORCES = ("Froude_Krylov_force", "diffraction_force")
 
 
 def incident_phase(omega: np.ndarray, wave_direction: np.ndarray, influenced_dof: Sequence[str],
-                   bodies: list[BEMBody], env: Environment) -> np.ndarray:
+                   bodies: list[BEMBody], env: Environment, deep_water_kh: float | None = None) -> np.ndarray:
     """exp(i k (x_b cos beta + y_b sin beta)) (omega, wave_direction, influenced_dof): the incident
     wave's phase at the reference point of the body each dof belongs to (``"{body}__Surge"`` for
-    several bodies, any name for one)."""
-    k = wavenumber(np.asarray(omega, float), env.depth, env.g)
+    several bodies, any name for one). k is the wave number each frequency is solved with: the
+    deep-water omega^2/g where the ``deep_water_kh`` switch applies
+    (:func:`~offload.bem.solve.uses_deep_water`), else the finite-depth one."""
+    w = np.asarray(omega, float)
+    k = np.where(uses_deep_water(w, env, deep_water_kh), w**2 / env.g, wavenumber(w, env.depth, env.g))
     beta = np.asarray(wave_direction, float)
     by_name = {b.name: b for b in bodies}
     xy = np.array([(by_name[d.split("__")[0]] if len(bodies) > 1 else bodies[0]).position[:2]
@@ -137,18 +140,20 @@ def coefficient_errors(reference: xr.Dataset, other: xr.Dataset, omega_mask: np.
     return out
 
 
-def interpolate_onto(solved: xr.Dataset, omega: np.ndarray, bodies: list[BEMBody], env: Environment) -> xr.Dataset:
+def interpolate_onto(solved: xr.Dataset, omega: np.ndarray, bodies: list[BEMBody], env: Environment,
+                     deep_water_kh: float | None = None) -> xr.Dataset:
     """Added mass, damping, Froude-Krylov, diffraction and excitation forces of ``solved`` (a
     :func:`solve_exterior` dataset) at the frequencies ``omega`` [rad/s], by a not-a-knot cubic
     spline in omega of each component (forces with the incident-wave phase of their body divided
-    out, :func:`incident_phase`). Exact at the solved frequencies."""
+    out, :func:`incident_phase`, with ``deep_water_kh`` the switch the solves used). Exact at the
+    solved frequencies."""
     solved = solved.sortby("omega")
     w_in = solved["omega"].values
     w_out = np.asarray(omega, float)
     beta = solved["wave_direction"].values
     dofs = [str(d) for d in solved["influenced_dof"].values]
-    phase_in = incident_phase(w_in, beta, dofs, bodies, env)
-    phase_out = incident_phase(w_out, beta, dofs, bodies, env)
+    phase_in = incident_phase(w_in, beta, dofs, bodies, env, deep_water_kh)
+    phase_out = incident_phase(w_out, beta, dofs, bodies, env, deep_water_kh)
     coords = {"omega": w_out, "wave_direction": beta, "influenced_dof": solved["influenced_dof"].values,
               "radiating_dof": solved["radiating_dof"].values}
     data = {}
@@ -183,13 +188,14 @@ def _error(interpolated: xr.Dataset, solved: xr.Dataset, scale: xr.Dataset) -> f
 
 def refine(omega: np.ndarray, solve: Callable[[np.ndarray], xr.Dataset], bodies: list[BEMBody], env: Environment, *,
            tolerance: float = DEFAULT_TOLERANCE, initial_count: int = DEFAULT_INITIAL_COUNT,
-           max_refinements: int = DEFAULT_MAX_REFINEMENTS) -> tuple[xr.Dataset, np.ndarray, list]:
+           max_refinements: int = DEFAULT_MAX_REFINEMENTS,
+           deep_water_kh: float | None = None) -> tuple[xr.Dataset, np.ndarray, list]:
     """Adaptive choice of the frequencies to solve (module docstring).
 
     Args:
         omega: the sorted output grid [rad/s].
         solve: frequencies [rad/s] -> their exterior dataset (``solve_exterior``'s layout).
-        bodies, env: for the incident-wave phase.
+        bodies, env, deep_water_kh: for the incident-wave phase (the switch ``solve`` uses).
         tolerance, initial_count, max_refinements: see the module docstring.
 
     Returns:
@@ -213,7 +219,7 @@ def refine(omega: np.ndarray, solve: Callable[[np.ndarray], xr.Dataset], bodies:
             break
         mids = np.array([c[3] for c in checks])
         new = solve(omega[mids])
-        interpolated = interpolate_onto(solved, omega[mids], bodies, env)
+        interpolated = interpolate_onto(solved, omega[mids], bodies, env, deep_water_kh)
         scale = xr.concat([solved, new], dim="omega")
         pending = []
         for i, (a, b, level, mid) in enumerate(checks):
@@ -280,8 +286,8 @@ def solve_interpolated(
                               executor=executor)
 
     solved, estimate, flagged = refine(w, solve, bodies, env, tolerance=tolerance, initial_count=initial_count,
-                                       max_refinements=max_refinements)
-    out = interpolate_onto(solved, w, bodies, env)
+                                       max_refinements=max_refinements, deep_water_kh=deep_water_kh)
+    out = interpolate_onto(solved, w, bodies, env, deep_water_kh)
     out["solved"] = ("omega", np.isin(w, solved["omega"].values))
     out["interpolation_error"] = ("omega", estimate)
     out["interpolation_error"].attrs = {"units": "1", "definition": "estimated max relative error of the interval "

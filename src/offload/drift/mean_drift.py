@@ -61,6 +61,9 @@ def mean_drift_from_results(solver, results: Sequence, rao: xr.DataArray | None 
         nf[i, j] = near_field_mean_drift(solver, d, rads, motion, rotation_center)
     for k, c in enumerate(("surge", "sway", "yaw")):
         out[f"near_field_{c}"] = (("omega", "wave_direction"), nf[..., k])
+    if rao is not None:  # docs/mooring.md: up to a factor 2 off on a moving non-round hull
+        out["near_field_yaw"].attrs["note"] = ("not verified for a moving body that is not axisymmetric: "
+                                               "use far_field_yaw")
     return out
 
 

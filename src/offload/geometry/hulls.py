@@ -92,12 +92,12 @@ class LNGCHullParameters:
     ``displacement``: volume below z = 0 that the fullness of the ends is tuned to.
     ``keel_fineness`` c in [0, 1): how much finer the end waterlines get from the waterline to the
     keel (the ends' fullness exponent scales with 1 + c z/T): with the displacement fixed, a larger c
-    gives V-shaped end sections under a fuller waterplane, so a larger BM. ``flare`` f >= 0: how much
+    gives V-shaped end sections under a fuller waterplane, so a larger BM. ``flare`` f in [0, 1]: how much
     fuller the end waterlines get from the waterline to the deck (exponent x (1 + f z/freeboard)).
 
     The defaults are the MPLS20 carrier. The hull lines are not published; the fine, V-shaped ends
-    under a full waterplane (C_wp about 0.88, KM 19.2 m) were chosen because they reproduce both roll
-    figures of the thesis's RAOs with Table A.3's mass data (solid filling 0.43 rad/s, thesis 0.44;
+    under a full waterplane (C_wp 0.87, KM 18.9 m; 19.3 m on the coarse mesh) were chosen because
+    they reproduce both roll figures of the thesis's RAOs with Table A.3's mass data (solid filling 0.43 rad/s, thesis 0.44;
     30 % fresh water 0.34, thesis 0.32), where the earlier U-shaped ends (c = 0.4, KM 17.2 m) gave
     0.30 and 0.15 rad/s (docs/mpls20-results.md). No flare above the full waterline, so that the bow
     clears the FLNG's 40 m Mooring Bay notch by 5 m (:func:`mooring_bay_clearance`).
