@@ -43,9 +43,10 @@ import scipy.linalg as sla
 import xarray as xr
 from capytaine.bem.airy_waves import airy_waves_free_surface_elevation
 
-from offload.bem.bodies import BEMBody, capytaine_system, mesh_fingerprint
+from offload.bem.bodies import BEMBody, mesh_fingerprint
 from offload.bem.cache import FrequencyCache, content_hash, default_cache_dir
 from offload.bem.solve import check_frequencies, check_headings, exterior_key
+from offload.bem.solve import green_function as project_green_function
 from offload.bem.sweep import FrequencyTask, solve_frequencies
 from offload.environment import Environment
 from offload.errors import InputError, require_range
@@ -193,15 +194,10 @@ class LidTask(FrequencyTask):
     green_function: object | None = None
 
     @cached_property
-    def system(self):
-        return capytaine_system(self.bodies)
-
-    @cached_property
     def gf(self):
         if self.green_function is not None:
             return self.green_function
-        # deterministic finite-depth Green function, as offload.bem.solve.bem_solver
-        return cpt.Delhommeau(finite_depth_prony_decomposition_method="fortran")
+        return project_green_function()
 
     def __call__(self, omega: float, kappa: complex) -> xr.Dataset:
         return _solve_frequency(self.gf, self.system, self.env, omega, self.headings, self.lid, kappa,

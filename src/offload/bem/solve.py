@@ -46,13 +46,18 @@ MIN_KH_FINITE_DEPTH = 0.1
 MIN_DEEP_WATER_KH, MAX_DEEP_WATER_KH = 2.0, 20.0
 
 
+def green_function() -> cpt.Delhommeau:
+    """The project's Green function: Delhommeau's with the Fortran Prony decomposition at finite
+    depth. Capytaine 3.0's default ("python") returns 8 or 10 exponentials from call to call at the
+    same k h, so two identical solves differed by up to 2e-5, and fits less well (3.8 % at k h = 2,
+    docs/mooring.md); the Fortran method is deterministic (bit-identical reruns)."""
+    return cpt.Delhommeau(finite_depth_prony_decomposition_method="fortran")
+
+
 def bem_solver(method: str = "indirect") -> cpt.BEMSolver:
-    """The project's Capytaine solver: Delhommeau's Green function with the Fortran Prony
-    decomposition at finite depth. Capytaine 3.0's default ("python") returns 8 or 10 exponentials
-    from call to call at the same k h, so two identical solves differed by up to 2e-5; the Fortran
-    method is deterministic (bit-identical reruns)."""
-    gf = cpt.Delhommeau(finite_depth_prony_decomposition_method="fortran")
-    return cpt.BEMSolver(green_function=gf, method=method)
+    """The project's Capytaine solver: :func:`green_function` with the boundary integral formulation
+    ``method`` ("indirect" or "direct")."""
+    return cpt.BEMSolver(green_function=green_function(), method=method)
 
 
 #: Peak memory of one frequency is about this many bytes per panel^2 (complex influence matrices:
@@ -200,10 +205,6 @@ class ExteriorTask(FrequencyTask):
     field_points: np.ndarray | None
     method: str
     deep_water_kh: float | None = None
-
-    @cached_property
-    def system(self):
-        return capytaine_system(self.bodies)
 
     @cached_property
     def solver(self) -> cpt.BEMSolver:

@@ -16,11 +16,19 @@ from functools import cached_property
 
 from tqdm.auto import tqdm
 
+from offload.bem.bodies import capytaine_system
+
 
 class FrequencyTask:
-    """Base of a per-frequency solve whose heavy objects (Capytaine system, solver, Green function)
-    are ``functools.cached_property`` attributes: built on first use where the task runs, reused by
-    the next frequency in the same process, and left out when the task is pickled for a worker."""
+    """Base of a per-frequency solve over ``self.bodies`` (:class:`~offload.bem.bodies.BEMBody`)
+    whose heavy objects (Capytaine system, solver, Green function) are ``functools.cached_property``
+    attributes: built on first use where the task runs, reused by the next frequency in the same
+    process, and left out when the task is pickled for a worker."""
+
+    @cached_property
+    def system(self):
+        """The bodies as one Capytaine body (:func:`offload.bem.bodies.capytaine_system`)."""
+        return capytaine_system(self.bodies)
 
     def __getstate__(self) -> dict:
         built = {name for cls in type(self).__mro__ for name, attr in vars(cls).items()
