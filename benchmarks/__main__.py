@@ -1,6 +1,6 @@
 """``python -m benchmarks [--quick] [--only NAME ...]``: run the benchmark suite (benchmarks/README.md).
 
-Default: the full suite (about 15-20 minutes on a 2-core machine). ``--quick``: coarse meshes and few
+Default: the full suite (about 50 minutes on a 2-core machine, 30 of them the main-job timing ``pipeline``). ``--quick``: coarse meshes and few
 frequencies (1-3 minutes); the tank benchmark (benchmarks/bench_tanks.py, no quick mode of its own) is
 skipped by ``--quick`` unless named with ``--only tanks``. ``--only`` takes one or more of the names
 below (repeat the option or separate by commas).
@@ -24,12 +24,13 @@ def suite() -> dict:
     """Benchmark name -> callable(quick), in the order the suite runs them."""
     from benchmarks.bench_bem import bench_fidelity, bench_memory, bench_profile, bench_scaling
     from benchmarks.bench_levers import bench_deep_water, bench_interpolation
+    from benchmarks.bench_pipeline import bench_pipeline
     from benchmarks.bench_study import bench_study
     from benchmarks.bench_transfer import bench_transfer
 
     return {"fidelity": bench_fidelity, "study": bench_study, "transfer": bench_transfer, "scaling": bench_scaling,
             "profile": bench_profile, "memory": bench_memory, "deep_water": bench_deep_water,
-            "interpolation": bench_interpolation, "tanks": _tanks}
+            "interpolation": bench_interpolation, "pipeline": bench_pipeline, "tanks": _tanks}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -55,6 +55,15 @@ def test_outputs_and_summary(finished):
     assert list(rel["dof"].values) == ["x", "y", "z", "roll", "pitch", "yaw"]
 
 
+def test_timings_cover_every_stage(finished):
+    timings = json.loads((finished / "timings.json").read_text())
+    stages = timings["stage_seconds"]
+    assert list(stages) == ["hydrostatics", "sloshing_modes", "stability", "seakeeping", "sloshing_coupling",
+                            "transfer", "operability", "mooring_and_drift", "report"]
+    assert all(s >= 0.0 for s in stages.values())
+    assert timings["total_seconds"] == pytest.approx(sum(stages.values()), abs=0.05)  # rounded to 0.01 s each
+
+
 def test_repeated_run_rewrites_nothing(finished):
     files = sorted(p for p in finished.rglob("*") if p.is_file() and p.suffix in (".nc",) and "cache" not in p.parts)
     before = {p: (p.stat().st_mtime_ns, p.read_bytes()) for p in files}

@@ -17,6 +17,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import time
 import warnings
 from concurrent.futures import Executor
 from dataclasses import dataclass, field
@@ -443,16 +444,24 @@ def run_case(case: Case, out: str | Path, *, progress: bool = True, log=print,
     check_stage_inputs(case)
     ctx = RunContext(case=case, out=Path(out), progress=progress, log=log, executor=executor)
     ctx.out.mkdir(parents=True, exist_ok=True)
-    hydro = stage_hydrostatics(ctx)
+    seconds: dict[str, float] = {}
+
+    def timed(name: str, stage):
+        t0 = time.perf_counter()
+        out = stage(ctx)
+        seconds[name] = round(time.perf_counter() - t0, 2)
+        return out
+
+    hydro = timed("hydrostatics", stage_hydrostatics)
     summary: dict = {"case": case.name, "software_version": __version__, "fidelity": case.fidelity,
                      "run_key": ctx.key, "dependency_versions": dependency_versions()}
-    summary["sloshing_modes_at_30_percent_rad_s"] = stage_sloshing_modes(ctx)
-    summary["stability"] = stage_stability(ctx)
-    summary["seakeeping"], summary["physics_checks"] = _split_checks(stage_seakeeping(ctx))
-    summary["sloshing_coupling"] = stage_sloshing_coupling(ctx)
-    summary["transfer"] = stage_transfer(ctx)
-    summary["operability"] = stage_operability(ctx)
-    summary["mooring"] = stage_mooring_and_drift(ctx)
+    summary["sloshing_modes_at_30_percent_rad_s"] = timed("sloshing_modes", stage_sloshing_modes)
+    summary["stability"] = timed("stability", stage_stability)
+    summary["seakeeping"], summary["physics_checks"] = _split_checks(timed("seakeeping", stage_seakeeping))
+    summary["sloshing_coupling"] = timed("sloshing_coupling", stage_sloshing_coupling)
+    summary["transfer"] = timed("transfer", stage_transfer)
+    summary["operability"] = timed("operability", stage_operability)
+    summary["mooring"] = timed("mooring_and_drift", stage_mooring_and_drift)
     summary["gm_m"] = {v: {c: {"gm0": h["gm_solid_m"], "gm0_corrected": h["gm_m"]} for c, h in conds.items()}
                        for v, conds in hydro.items()}
     main = summary["operability"].get("tandem", next(iter(summary["operability"].values()), {}))
@@ -464,6 +473,12 @@ def run_case(case: Case, out: str | Path, *, progress: bool = True, log=print,
     summary["roll_resonance_rad_s"] = {"lngc_solid": roll.get("lngc", {}).get("solid"),
                                        "flng": roll.get("flng", {}).get("operating")}
     write_json(summary, ctx.out / "summary.json")
+    t0 = time.perf_counter()
     write_report(case, ctx.out, summary, hydro, ctx.figures)
+    seconds["report"] = round(time.perf_counter() - t0, 2)
+    # this run's wall clock per stage, kept out of summary.json, whose bytes a rerun reproduces;
+    # a stage read back from its files (resumed run) costs about nothing
+    write_json({"stage_seconds": seconds, "total_seconds": round(sum(seconds.values()), 2)},
+               ctx.out / "timings.json")
     log(f"[report] {ctx.out / 'report' / 'index.html'}")
     return summary
