@@ -83,11 +83,17 @@ def run_stages(fidelity: str, stride: int = 1) -> tuple[dict, dict, int]:
             t0 = time.perf_counter()
             run_case(case, out, progress=False, log=lambda *_: None)
         stages = json.loads((Path(out) / "timings.json").read_text())["stage_seconds"]
+    return stages, stage_bem_seconds(stages, windows, t0), len(case.omega)
+
+
+def stage_bem_seconds(stages: dict, windows: list[tuple[float, float]], t0: float) -> dict:
+    """Seconds of the (start, end) solve ``windows`` inside each stage, the stages having run one
+    after the other from time ``t0`` in the order of ``stages`` (name -> seconds)."""
     bem, edge = {}, t0
-    for name, seconds in stages.items():  # the stages run one after the other, in this order
+    for name, seconds in stages.items():
         lo, edge = edge, edge + seconds
         bem[name] = sum(min(b, edge) - max(a, lo) for a, b in windows if b > lo and a < edge)
-    return stages, bem, len(case.omega)
+    return bem
 
 
 def extrapolate(stages: dict, bem: dict, n_sub: int, n: int) -> dict:
