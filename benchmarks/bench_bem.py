@@ -40,8 +40,9 @@ except ImportError:  # run as a script: python benchmarks/bench_bem.py
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parents[1]))
     from benchmarks import header, loglog_slope, quiet_capytaine, timed
 
+from offload.bem.batched import solve_batch
 from offload.bem.bodies import BEMBody, capytaine_system
-from offload.bem.solve import _solve_one_frequency, solve_exterior
+from offload.bem.solve import _solve_one_frequency, bem_solver, solve_exterior
 from offload.environment import Environment
 from offload.geometry.hulls import flng_hull, lngc_hull
 
@@ -76,8 +77,8 @@ def frequency_times(bodies, env: Environment, omegas, headings=(HEAD_SEAS,)) -> 
 
     Each frequency gets a fresh ``BEMSolver`` (nothing reused from the previous frequency, as in a
     sweep) and goes through offload's per-frequency path (``offload.bem.solve._solve_one_frequency``:
-    Capytaine's ``solve_all`` of 6N radiation + the diffraction problems, then the dataset
-    assembly), without the cache. The first frequency also pays one-off costs: Capytaine computes
+    6N radiation + the diffraction problems in one batched solve, then the dataset assembly),
+    without the cache. The first frequency also pays one-off costs: Capytaine computes
     the mesh geometry (panel centres, areas, normals) lazily, in Python loops.
     """
     system = capytaine_system(bodies)
@@ -231,6 +232,40 @@ def _scipy_lu_seconds(n: int, repeat: int = 2) -> float:
     return best
 
 
+def _problems(system, env: Environment, omega: float, headings) -> list:
+    common = dict(body=system, omega=omega, water_depth=env.capytaine_depth, rho=env.rho, g=env.g)
+    return ([cpt.RadiationProblem(radiating_dof=d, **common) for d in system.dofs]
+            + [cpt.DiffractionProblem(wave_direction=float(b), **common) for b in headings])
+
+
+def capytaine_solve_all(solver, system, env: Environment, omega: float, headings) -> list:
+    """Capytaine's own path: ``solve_all`` of 6N radiation + the diffraction problems, one
+    back-substitution per problem (its timer records the shares)."""
+    return solver.solve_all(_problems(system, env, omega, headings), progress_bar=False, _check_wavelength=False)
+
+
+def _forces_by_problem(results) -> dict:
+    """Force vector of each result, keyed by its problem (radiating dof or heading)."""
+    return {(type(r.problem).__name__, getattr(r.problem, "radiating_dof", None),
+             round(float(getattr(r.problem, "wave_direction", 0.0)), 12)):
+            np.array([r.forces[d] for d in sorted(r.forces)]) for r in results}
+
+
+def _batch_gain(bodies, env: Environment, method: str, tag: str) -> float:
+    """Print and return wall(solve_all) / wall(solve_batch) at OMEGA with 72 headings, and the max
+    relative difference of their forces."""
+    system = capytaine_system(bodies)
+    headings = np.radians(np.arange(0.0, 360.0, 5.0))
+    solve_batch(bem_solver(method), _problems(system, env, 1.05 * OMEGA, headings[:1]))  # lazy geometry
+    ref, t_all = timed(capytaine_solve_all, bem_solver(method), system, env, OMEGA, headings)
+    ours, t_batch = timed(solve_batch, bem_solver(method), _problems(system, env, OMEGA, headings))
+    f, g = _forces_by_problem(ours), _forces_by_problem(ref)
+    diff = max(np.abs(f[k] - g[k]).max() for k in g) / max(np.abs(v).max() for v in g.values())
+    print(f"  {tag}, N={matrix_size(bodies)}: solve_all {t_all:.2f} s, batched {t_batch:.2f} s: "
+          f"{t_all / t_batch:.2f}x; max |dF| / max |F| = {diff:.1e}", flush=True)
+    return t_all / t_batch
+
+
 def _batched_rhs_gain(n: int, n_rhs: int) -> float:
     """Time of n_rhs separate lu_solve calls / one lu_solve with n_rhs columns, size n (scipy)."""
     import scipy.linalg
@@ -264,7 +299,7 @@ def bench_profile(quick: bool = False) -> dict:
             # counted in the first Green-function evaluation
             _solve_one_frequency(cpt.BEMSolver(), system, env, 1.05 * OMEGA, headings[:1], None)
             solver = cpt.BEMSolver()
-            _, wall = timed(_solve_one_frequency, solver, system, env, OMEGA, headings, None)
+            _, wall = timed(capytaine_solve_all, solver, system, env, OMEGA, headings)
             n_problems = len(system.dofs) + headings.size
             br = _timer_breakdown(solver.timer.timings)
             # symmetric: Capytaine factorises the 2 diagonal blocks of a 2-block circulant matrix
@@ -284,12 +319,16 @@ def bench_profile(quick: bool = False) -> dict:
                   f"scipy.linalg.lu_factor of a random matrix {t_ref:.3f} s = {gf_ref:.1f} GFLOP/s; "
                   f"ratio {gf_cap / gf_ref:.2f}", flush=True)
             out[tag] = dict(shares=sh, gflops=gf_cap, gflops_scipy=gf_ref)
+    print("\nlever 'all right-hand sides in one solve' (offload.bem.batched, used by offload's sweeps) against "
+          "Capytaine's solve_all, one frequency, 6N radiation + 72 headings, after a warm-up frequency:")
+    for kind, method in (("lngc", "indirect"), ("tandem", "direct")):
+        for level in (["coarse"] if quick else ["coarse", "standard"]):
+            out[f"batch {kind} {level}"] = _batch_gain(_bodies(kind, level, True), env, method,
+                                                       f"{kind} {level} ({method})")
     n = matrix_size(_bodies("lngc", "coarse" if quick else "standard", False))
     n_rhs = 6 + headings.size
     gain = _batched_rhs_gain(n, n_rhs)
-    print(f"\nlever 'all right-hand sides in one back-substitution' (not in src/; Capytaine solves one rhs "
-          f"per problem): scipy lu_solve of {n_rhs} rhs one by one / in one call, N={n}: {gain:.1f}x. "
-          f"It pays at most the back-substitution share above (x (1 - 1/{gain:.1f})).")
+    print(f"scipy alone, lu_solve of {n_rhs} rhs one by one / in one call, N={n}: {gain:.1f}x")
     out["batched_rhs_gain"] = gain
     return out
 

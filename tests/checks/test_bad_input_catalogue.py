@@ -2,9 +2,9 @@
 
 Each entry is a user mistake. The CLI must answer it with exit status != 0 and one line
 ``error: <field or file>: <what is allowed>`` on stderr, without a traceback, and before any
-boundary-element solve: Capytaine's ``BEMSolver.solve``/``solve_all`` and offload's per-frequency
-exterior solve are replaced by a function that raises, so a bad input noticed only after a BEM
-solve started fails the test (instead of measuring time).
+boundary-element solve: Capytaine's ``BEMSolver.solve``/``solve_all``, offload's batched solve and
+its per-frequency exterior solve are replaced by a function that raises, so a bad input noticed
+only after a BEM solve started fails the test (instead of measuring time).
 
 The commands run in-process through :func:`offload.cli.main.main` (the real entry point, which turns
 :class:`~offload.errors.InputError` into exit status 2); two cases are also run in a subprocess to
@@ -25,6 +25,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
+import offload.bem.batched as bem_batched
 import offload.bem.solve as bem_solve
 from offload.cli.main import main
 from offload.geometry.hulls import BoxHullParameters, build_hull
@@ -47,6 +48,8 @@ def no_bem(monkeypatch):
         raise BEMStarted("a BEM solve started before the bad input was reported")
 
     monkeypatch.setattr(bem_solve, "_solve_one_frequency", boom)
+    monkeypatch.setattr(bem_solve, "solve_batch", boom)  # the drift's solve (solve_with_details)
+    monkeypatch.setattr(bem_batched, "solve_batch", boom)
     monkeypatch.setattr(cpt.BEMSolver, "solve", boom)
     monkeypatch.setattr(cpt.BEMSolver, "solve_all", boom)
 

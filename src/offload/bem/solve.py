@@ -1,8 +1,8 @@
 """The exterior radiation/diffraction database of one body or a system of bodies (SPEC S2, S3, S7).
 
 For every frequency the 6N radiation problems and the diffraction problems of all headings are
-solved together: Capytaine's engine keeps the factorised influence matrix of the last frequency,
-so each extra heading costs one back-substitution. The centreline symmetry of the meshes is used
+solved together, as one multi-right-hand-side system (:mod:`offload.bem.batched`): one influence
+matrix, one factorisation, one back-substitution for all of them. The centreline symmetry of the meshes is used
 whenever the bodies keep it (Capytaine's ``ReflectionSymmetricMesh``). Results are cached per
 frequency (:mod:`offload.bem.cache`).
 
@@ -28,6 +28,7 @@ import numpy as np
 import xarray as xr
 from tqdm.auto import tqdm
 
+from offload.bem.batched import solve_batch
 from offload.bem.bodies import BEMBody, capytaine_system, mesh_fingerprint
 from offload.bem.cache import FrequencyCache, content_hash, default_cache_dir
 from offload.bem.sweep import FrequencyTask, solve_frequencies
@@ -156,8 +157,7 @@ def _solve_one_frequency(solver, system, env: Environment, omega: float, heading
     common = dict(body=system, omega=omega, water_depth=depth, rho=env.rho, g=env.g)
     problems = [cpt.RadiationProblem(radiating_dof=dof, **common) for dof in system.dofs]
     problems += [cpt.DiffractionProblem(wave_direction=float(b), **common) for b in headings]
-    results = solver.solve_all(problems, progress_bar=False, _check_wavelength=False,
-                               keep_details=field_points is not None)
+    results = solve_batch(solver, problems, keep_details=field_points is not None)
     ds = cpt.assemble_dataset(results, hydrostatics=False)
     keep = ["added_mass", "radiation_damping", "Froude_Krylov_force", "diffraction_force"]
     ds = ds[keep]
@@ -219,7 +219,10 @@ def exterior_key(bodies: list[BEMBody], env: Environment, headings: np.ndarray,
                  field_points: np.ndarray | None, method: str, deep_water_kh: float | None = None) -> str:
     """The cache key of an exterior computation (everything but the frequency). The deep-water
     switch enters only when it is on, so the keys of existing caches stay valid."""
-    parts: list = [cpt.__version__, method, "prony-fortran", env.depth, env.rho, env.g, np.asarray(headings, float)]
+    # "batched": the multi-right-hand-side solve (offload.bem.batched) rounds differently from
+    # Capytaine's solve_all, whose results caches of earlier versions hold
+    parts: list = [cpt.__version__, method, "prony-fortran", "batched", env.depth, env.rho, env.g,
+                   np.asarray(headings, float)]
     if deep_water_kh is not None and np.isfinite(env.depth):
         parts += ["deep_water_kh", float(deep_water_kh)]
     for b in bodies:
@@ -324,5 +327,5 @@ def solve_with_details(bodies: list[BEMBody], env: Environment, omega: Sequence[
         common = dict(body=system, omega=float(om), water_depth=env.capytaine_depth, rho=env.rho, g=env.g)
         problems = [cpt.RadiationProblem(radiating_dof=dof, **common) for dof in system.dofs]
         problems += [cpt.DiffractionProblem(wave_direction=float(x), **common) for x in b]
-        results += solver.solve_all(problems, progress_bar=False, _check_wavelength=False, keep_details=True)
+        results += solve_batch(solver, problems, keep_details=True)
     return solver, results
