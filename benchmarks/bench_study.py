@@ -3,15 +3,26 @@
 Our way (:func:`offload.interaction.transfer_study`): ONE exterior solution of the FLNG + LNGC tandem
 pair (324.62 m apart) serves every filling, and each filling's tanks come from one FE sloshing
 solution (:func:`offload.sloshing.solve_tank`, frequency-independent, shared by identical tanks).
+Our exterior uses the y = 0 symmetry of the tandem pair (Capytaine's ``ReflectionSymmetricMesh``
+hulls and lids), one of the levers issue 10 lists as ours.
 
-The naive way, as the thesis did with one WAMIT run per filling and as a Capytaine user would do
-today: per filling, a complete multi-body exterior solve (same meshes, lids, symmetry, water depth
-and Capytaine formulation as our study used, read from its result's attributes), plus a
-per-frequency BEM solve of each tank (:mod:`offload.sloshing.bem_tank`: flipped normals, direct
-method, the tank's own free surface; on the quarter mesh mirrored by Capytaine, as a careful user
-would do for these doubly symmetric tanks -- the full mesh's cost is printed too), assembled here
-into the same coupled equation of motion (:func:`offload.motions.multi_body.coupled_raos`) with the
-BEM tank added mass and the mesh tank restoring.
+The naive way, as the thesis did with one WAMIT run per filling: per filling, a complete multi-body
+exterior solve (:func:`naive_exterior`: every problem of every frequency in one Capytaine
+``solve_all``, no interpolation, the same lids, water depth, formulation and Green function as our
+study used, read from its result's attributes), plus a per-frequency BEM solve of each tank
+(:mod:`offload.sloshing.bem_tank`: flipped normals, direct method, the tank's own free surface),
+assembled here into the same coupled equation of motion (:func:`offload.motions.multi_body.coupled_raos`)
+with the BEM tank added mass and the mesh tank restoring. Two naive baselines, both measured:
+
+- **naive** (the primary baseline, the one the issue's targets are read against): Capytaine as a
+  user runs it today, full meshes -- the hulls and lids merged into plain ``Mesh`` objects (the
+  same panels as ours, no symmetry) and the full tank meshes (``bem_added_mass(symmetric=False)``);
+- **careful naive**: the same with our y = 0 symmetric hulls and lids and Capytaine's double
+  symmetry for the tanks (quarter mesh, ``symmetric=True``), i.e. a user who already pulls one of
+  our levers.
+
+Symmetry changes nothing but round-off: the benchmark prints the naive exteriors' coefficients
+against ours (< 1e-8 expected) and the two baselines' relative-motion RAOs against each other.
 
 Equal accuracy. The tank BEM converges slowly with its panel size h (observed orders 1-2: the
 RAO difference to ours goes as h^1.2, benchmarks/README.md). ``TANK_PANEL`` is the coarsest size of the measured sequence at
@@ -21,22 +32,23 @@ reaches. The benchmark also prints a short convergence sweep of one tank at two 
 Richardson extrapolation of the BEM sequence: it lands on the FE tank, so the FE is the converged
 answer both approaches tend to, and the remaining difference is the naive BEM's.
 
-Reduced problem: coarse meshes, 3 fillings, 10 frequencies (4 with ``--quick``), 13 headings. Both
-ways run in full in this process, one after the other. Printed:
+Reduced problem: coarse meshes, 3 fillings, 10 frequencies (4 with ``--quick``), 13 headings. All
+runs are done in full in this process, one after the other. Printed:
 
 - the settings our run used (its result attributes: formulation, depth, and any lever recorded);
-- the tank convergence sweep and its Richardson extrapolation;
-- measured ratio naive / ours on the reduced problem (CPU seconds, see :func:`cpu_timed`, and wall
-  clock), where our time goes (the exterior BEM is our run minus the same run with its exterior read
-  from the cache it wrote), and the reduced ratio's ceiling F (1 + n_t W tau / E) (naive: F exteriors
-  and F n_t W tank solves; ours: at least one exterior E);
-- the extrapolation to 19 fillings x 200 frequencies, from the measured unit costs (per-frequency
-  exterior solve e, per-filling FE tank solve f, per-tank BEM body set-up o and per-tank
-  per-frequency BEM tank solve tau): ours = 200 e + 19 f, naive = 19 (200 e + n_tanks (o + 200 tau)),
-  with the quarter mesh and the full mesh;
-- max relative difference of the relative-motion RAOs (per filling and dof: max |ours - naive|
-  over headings and frequencies / max |naive|), naive against ours; and the same with the naive
-  exterior but our FE tank terms, which isolates the tank model.
+- the tank convergence sweep (quarter mesh) and its Richardson extrapolation;
+- our CPU seconds (see :func:`cpu_timed`) and wall clock, where our time goes (the exterior BEM is
+  our run minus the same run with its exterior read from the cache it wrote), our unit costs
+  (per-frequency cost e, per-filling FE tank solve f) and our extrapolation 200 e + 19 f;
+- per baseline: the max relative difference of its exterior coefficients to ours; the max relative
+  difference of the relative-motion RAOs (per filling and dof: max |ours - naive| over headings and
+  frequencies / max |naive|), and the same with its exteriors but our FE tanks, which isolates the
+  tank model; the measured ratio naive / ours on the reduced problem (CPU and wall); the reduced
+  ratio's ceiling F (E_n + T_n) / E (naive: F exteriors E_n and F times the tank BEMs T_n of a
+  filling; ours: at least our exterior E); the extrapolation to 19 fillings x 200 frequencies from its measured unit
+  costs (per-frequency exterior solve e_n, per-tank BEM body set-up o and per-tank per-frequency
+  BEM tank solve tau): naive = 19 (200 e_n + n_tanks (o + 200 tau));
+- the two baselines' relative-motion RAOs against each other.
 
 With ``--quick`` the identical tanks at one filling are BEM-solved once and that time is counted for
 each of them (a per-tank BEM run solves every tank), as printed.
@@ -49,6 +61,7 @@ import sys
 import tempfile
 import time
 
+import capytaine as cpt
 import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
@@ -59,8 +72,8 @@ except ImportError:  # run as a script: python benchmarks/bench_study.py
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parents[1]))
     from benchmarks import header, quiet_capytaine
 
-from offload.bem.bodies import BEMBody
-from offload.bem.solve import solve_exterior
+from offload.bem.bodies import BEMBody, capytaine_system
+from offload.bem.solve import bem_solver
 from offload.case import load_case
 from offload.interaction import transfer_study
 from offload.motions.multi_body import coupled_raos
@@ -85,6 +98,11 @@ SWEEP_OMEGA = np.array([0.5, 1.1])
 #: Added-mass entries scored by the sweep (0-based dof indices: surge .. yaw).
 SWEEP_ENTRIES = ((0, 0), (1, 1), (2, 2), (3, 3), (4, 4), (5, 5), (1, 3), (0, 4))
 TARGET_FILLINGS, TARGET_FREQUENCIES = 19, 200
+#: The exterior coefficients the naive exterior is compared on with ours.
+EXTERIOR_COEFFICIENTS = ("added_mass", "radiation_damping", "excitation_force")
+#: The two naive baselines: label, symmetric meshes (y = 0 hulls and lids, quarter tanks) or full.
+BASELINES = (("naive (Capytaine as used today: full hull, lid and tank meshes)", False),
+             ("careful naive (y = 0 symmetric hulls and lids, quarter-mesh tanks)", True))
 #: Result attributes that are bookkeeping, not settings of the run.
 _NOT_SETTINGS = {"cache_key", "positions", "coupling_points", "bodies", "case", "study", "arrangement",
                  "capytaine_version", "rho", "g", "sweep_vessel"}
@@ -125,6 +143,14 @@ def _rel_diff(a, b) -> tuple[float, dict]:
     d = np.abs(a - b).max(("wave_direction", "omega")) / np.abs(b).max(("wave_direction", "omega"))
     per_dof = {str(k): float(d.sel(dof=k).max()) for k in d["dof"].values}
     return float(d.max()), per_dof
+
+
+def _worst_omega(a, b) -> float:
+    """The frequency [rad/s] of the largest |a - b| relative to max |b| (over fillings, dofs and
+    headings), the location of :func:`_rel_diff`'s maximum."""
+    a, b = xr.align(a, b, join="exact")
+    d = (np.abs(a - b) / np.abs(b).max(("wave_direction", "omega"))).max(("condition", "dof", "wave_direction"))
+    return float(d["omega"][int(d.argmax())])
 
 
 def richardson(h, a) -> tuple[float, float]:
@@ -183,19 +209,20 @@ def tank_convergence(case, cond: str, omega, panel_sizes) -> dict:
                 not_asymptotic=int(np.isnan(orders).sum()), n_scored=len(orders))
 
 
-def naive_tank_terms(case, lc, omega, panel: float, share_identical_tanks: bool, symmetric: bool = True):
+def naive_tank_terms(case, lc, omega, panel: float, share_identical_tanks: bool, symmetric: bool):
     """Per-frequency BEM added mass (n_omega, 6, 6) and mesh restoring (6, 6) of every tank of the
-    loaded condition ``lc``, about the vessel origin; the BEM seconds spent (every tank counted,
-    shared or not: a per-tank BEM run solves each); the seconds of one call's frequency-independent
-    part (building the wetted, quarter-mirrored body: clipping the mesh, several seconds at 1.5 m);
-    and the first tank's wetted panel count."""
+    loaded condition ``lc``, about the vessel origin, on the full (``symmetric=False``) or the
+    quarter mesh; the BEM seconds spent (every tank counted, shared or not: a per-tank BEM run
+    solves each); the seconds of one call's frequency-independent part (building the wetted body:
+    clipping the mesh, and for the quarter cutting it into quadrants); and the first tank's wetted
+    panel count."""
     a_tank, c_tank, memo, spent = np.zeros((len(omega), 6, 6)), np.zeros((6, 6)), {}, 0.0
     for lq in lc.liquids:
         mesh = lq.tank.closed_mesh(panel)
         key = (lq.tank, lq.fill_height)
         if not (share_identical_tanks and key in memo):
             memo[key] = cpu_timed(bem_added_mass, mesh, lq.fill_height, omega, density=lq.density,
-                              g=case.environment.g, symmetric=symmetric)
+                                  g=case.environment.g, symmetric=symmetric)
         a_local, dt = memo[key]
         spent += dt
         a_tank += _moved(a_local, lq.position)
@@ -205,25 +232,85 @@ def naive_tank_terms(case, lc, omega, panel: float, share_identical_tanks: bool,
     return a_tank, c_tank, spent, one_off, body.mesh.nb_faces
 
 
-def naive_study(case, env, omega, headings, share_identical_tanks: bool, method: str, panel: float):
-    """Per filling: a complete exterior solve (environment ``env`` and Capytaine formulation
-    ``method``, those our study used) and per-frequency BEM tanks at ``panel`` m. Returns the
-    relative motions (naive tanks; FE tanks on the same exteriors) and the measured unit times."""
+def naive_exterior(bodies: list[BEMBody], env, omega, headings, method: str) -> xr.Dataset:
+    """The exterior database of ``bodies`` as a Capytaine user computes it: the Capytaine system
+    (:func:`offload.bem.bodies.capytaine_system`: a FloatingBody per hull with its lid and rigid
+    dofs, joined in a Multibody), the radiation problems of every dof and the diffraction problems
+    of every heading at every frequency in one list, ONE ``solve_all`` (Capytaine groups the
+    problems by frequency and reuses each frequency's influence matrices for its problems),
+    ``assemble_dataset``. Same Green function and formulation as ours (:func:`bem_solver`), water
+    depth ``env.depth``. Returns added mass, radiation damping and excitation force with string dof
+    labels, as :func:`offload.bem.solve.solve_exterior` does."""
+    system = capytaine_system(bodies)
+    common = dict(body=system, water_depth=env.capytaine_depth, rho=env.rho, g=env.g)
+    problems = [cpt.RadiationProblem(omega=float(w), radiating_dof=d, **common) for w in omega for d in system.dofs]
+    problems += [cpt.DiffractionProblem(omega=float(w), wave_direction=float(b), **common)
+                 for w in omega for b in headings]
+    ds = cpt.assemble_dataset(bem_solver(method).solve_all(problems, progress_bar=False), hydrostatics=False)
+    ds = ds[list(EXTERIOR_COEFFICIENTS)]
+    return ds.assign_coords(radiating_dof=ds["radiating_dof"].values.astype(str),
+                            influenced_dof=ds["influenced_dof"].values.astype(str))
+
+
+def mirrored_full_mesh(mesh) -> cpt.Mesh:
+    """The plain Capytaine ``Mesh`` of a y = 0 ``ReflectionSymmetricMesh``: its half and the half's
+    exact mirror image (the same panels, no symmetry to exploit).
+
+    Not ``mesh.merged()``: Capytaine 3.0 mirrors each face as ``face[::-1]``, which starts the
+    mirrored quadrilateral at its last vertex, and it computes a quadrilateral's centre and area
+    from the two triangles split along the diagonal face[0]-face[2] and its radius from face[0]: a
+    warped quadrilateral (the coarse hulls' bow and stern panels) then gets another centre than the
+    mirror of its own, i.e. ``merged()`` is another discretisation (on the coarse tandem pair: 3-6 %
+    in the exterior coefficients, benchmarks/README.md). Here each mirrored face keeps its first
+    vertex and is reversed: (a, b, c, d) -> (a, d, c, b), triangles stored as (a, b, c, c) ->
+    (a, c, b, b), so every panel's centre, area, normal and radius is the exact mirror of its
+    half's. The symmetric solve is not reproduced to round-off even so: Capytaine's symmetric
+    engine evaluates the influence between the halves at the collocation points of its
+    ``face[::-1]`` other half, so on warped panels symmetric and full solves differ by a
+    discretisation amount (printed by the benchmark)."""
+    if getattr(mesh, "plane", None) != "xOz":
+        raise ValueError(f"a mesh symmetric about y = 0 (ReflectionSymmetricMesh, xOz) is needed, got {type(mesh).__name__}")
+    half = mesh.half
+    faces = np.asarray(half.faces)
+    triangle = faces[:, 2] == faces[:, 3]
+    mirrored = np.where(triangle[:, None], faces[:, [0, 2, 1, 1]], faces[:, [0, 3, 2, 1]]) + len(half.vertices)
+    return cpt.Mesh(vertices=np.vstack([half.vertices, half.vertices * [1.0, -1.0, 1.0]]),
+                    faces=np.vstack([faces, mirrored]), name=f"full_{mesh.name}")
+
+
+def study_bodies(case, symmetric: bool) -> list[BEMBody]:
+    """The study's hulls with their waterplane lids, as our study meshes them (y = 0
+    ReflectionSymmetricMesh hulls and lids, ``symmetric``) or as plain Capytaine meshes of the same
+    panels (:func:`mirrored_full_mesh`: what a user who meshes the whole hull solves)."""
+    arr = case.arrangements[case.transfer[STUDY].arrangement]
+    bodies = []
+    for v, position in arr.positions.items():
+        hull = vessel_model(case, v).hull
+        wetted, lid = (hull.wetted, hull.lid) if symmetric else (mirrored_full_mesh(hull.wetted), mirrored_full_mesh(hull.lid))
+        bodies.append(BEMBody(v, wetted, position, lid_mesh=lid))
+    return bodies
+
+
+def naive_study(case, env, omega, headings, share_identical_tanks: bool, method: str, panel: float,
+                symmetric: bool):
+    """Per filling: a complete exterior solve (:func:`naive_exterior`: environment ``env`` and
+    Capytaine formulation ``method``, those our study used) and per-frequency BEM tanks at
+    ``panel`` m; ``symmetric``: the y = 0 symmetric hulls and the quarter tank meshes (a careful
+    user), else full meshes (a user as Capytaine is used today). Returns the relative motions
+    (naive tanks; FE tanks on the same exteriors), the measured unit times and the last exterior."""
     study = case.transfer[STUDY]
-    arr = case.arrangements[study.arrangement]
-    vessels = list(arr.positions)
+    vessels = list(case.arrangements[study.arrangement].positions)
+    bodies = study_bodies(case, symmetric)
     models = {v: vessel_model(case, v) for v in vessels}
-    bodies = [BEMBody(v, models[v].hull.wetted, arr.positions[v], lid_mesh=models[v].hull.lid) for v in vessels]
     lc_flng = loaded_condition(case, models["flng"], study.conditions["flng"][0])
     (va, pa), (vb, pb) = study.coupling_points.items()
     rel_bem, rel_fe, t_ext, t_tank, t_once, panels = [], [], [], [], [], []
     for cond in study.conditions["lngc"]:
-        ext, t = cpu_timed(solve_exterior, bodies, env, omega, headings, use_cache=False, progress=False,
-                       method=method)
+        ext, t = cpu_timed(naive_exterior, bodies, env, omega, headings, method)
         t_ext.append(t)
         lc = loaded_condition(case, models["lngc"], cond)
         w = ext["omega"].values
-        a_tank, c_tank, spent, once, n = naive_tank_terms(case, lc, w, panel, share_identical_tanks)
+        a_tank, c_tank, spent, once, n = naive_tank_terms(case, lc, w, panel, share_identical_tanks, symmetric)
         t_tank.append(spent)
         t_once.append(once)
         panels.append(n)
@@ -233,9 +320,18 @@ def naive_study(case, env, omega, headings, share_identical_tanks: bool, method:
         for mats, out in ((m, rel_bem), (ours_m, rel_fe)):
             rao = coupled_raos(ext, vessels, {"flng": flng, "lngc": [mats]}, [cond])
             out.append(relative_motion(rao, pa, rao, pb, body_a=va, body_b=vb))
-    n_tanks = len(lc.liquids)
     return (xr.concat(rel_bem, "condition"), xr.concat(rel_fe, "condition"),
-            dict(ext=t_ext, tank=t_tank, tank_once=t_once, n_tanks=n_tanks, tank_panels=panels))
+            dict(ext=t_ext, tank=t_tank, tank_once=t_once, n_tanks=len(lc.liquids), tank_panels=panels,
+                 exterior_panels=sum(b.mesh.nb_faces + b.lid_mesh.nb_faces for b in bodies)), ext)
+
+
+def exterior_difference(ours: xr.Dataset, naive: xr.Dataset) -> dict:
+    """Per coefficient of EXTERIOR_COEFFICIENTS: max |naive - ours| / max |ours| over all its entries."""
+    out = {}
+    for k in EXTERIOR_COEFFICIENTS:
+        a, b = xr.align(naive[k], ours[k], join="exact")
+        out[k] = float(np.abs(a - b).max() / np.abs(b).max())
+    return out
 
 
 def _settings(attrs: dict) -> str:
@@ -299,48 +395,76 @@ def bench_study(quick: bool = False) -> dict:
 
     method = motions.attrs.get("bem_method", "indirect")
     env = dataclasses.replace(case.environment, depth=float(motions.attrs.get("water_depth", case.environment.depth)))
-    wall = time.perf_counter()
-    naive_bem, naive_fe, t = naive_study(case, env, omega, HEADINGS, share_identical_tanks=quick, method=method,
-                                         panel=TANK_PANEL)
-    wall_naive = time.perf_counter() - wall
-    t_naive = sum(t["ext"]) + sum(t["tank"])
-    n_t = t["n_tanks"]
-    d_bem, per_bem = _rel_diff(ours, naive_bem)
-    d_fe, _ = _rel_diff(ours, naive_fe)
-
-    print(f"naive tank BEM at {TANK_PANEL} m: max relative difference of the relative-motion RAOs, ours vs "
-          f"naive: {100 * d_bem:.2f} % ({'within' if d_bem <= TARGET_DIFF else 'NOT within'} the "
-          f"{100 * TARGET_DIFF:.0f} % target) [per dof: {', '.join(f'{k} {100 * v:.2f} %' for k, v in per_bem.items())}]")
-    print(f"   ours vs naive exterior with our FE tanks (isolates the tank model): {d_fe:.1e} (the "
-          f"reorganisation itself; Capytaine 3.0.0's finite-depth coefficients may differ run to run, up "
-          f"to 2.5e-4 here, benchmarks/README.md)")
-    print("   (difference per filling and dof: max over headings and frequencies of |ours - naive| / "
-          "max |naive|)")
-    print(f"Capytaine formulation of both: {method}, water depth {env.depth} m")
-    print(f"ours : {t_ours:.1f} s  (one exterior solve of {n_freq} frequencies + FE tanks "
-          f"{', '.join(f'{x:.2f}' for x in t_fe)} s per filling, identical tanks shared)")
-    print(f"naive: {t_naive:.1f} s  (per filling: exterior {', '.join(f'{x:.1f}' for x in t['ext'])} s; "
-          f"BEM tanks {', '.join(f'{x:.1f}' for x in t['tank'])} s = {n_t} tanks x {n_freq} frequencies, "
-          f"{', '.join(map(str, t['tank_panels']))} panels per tank at {TANK_PANEL} m, quarter mesh"
-          f"{'; --quick: one BEM per filling, counted for each of the identical tanks' if quick else ''})")
-    print(f"RATIO naive / ours, measured on the reduced problem at equal accuracy: {t_naive / t_ours:.1f} "
-          f"(CPU seconds; wall clock {wall_naive:.0f} s / {wall_ours:.0f} s = {wall_naive / wall_ours:.1f})")
-
-    ext_mean = float(np.mean(t["ext"]))
+    print(f"Capytaine formulation of all runs: {method}, water depth {env.depth} m; the naive runs solve every "
+          f"frequency at that depth, one solve_all per filling")
     t_ext_ours = t_ours - t_warm
     rest = t_warm - sum(t_fe)
-    print(f"where our time goes: exterior BEM {t_ext_ours:.1f} s ({100 * t_ext_ours / t_ours:.0f} %; our run "
-          f"minus the same run with the exterior read from its cache, {t_warm:.1f} s; the naive per-filling "
-          f"exterior: {ext_mean:.1f} s), FE tanks {sum(t_fe):.1f} s ({100 * sum(t_fe) / t_ours:.0f} %), the rest "
-          f"(meshes, balance checks, cache reading, assembly, RAOs) {rest:.1f} s ({100 * rest / t_ours:.0f} %)")
-    F0 = len(FILLINGS)
-    print(f"   ceiling of the reduced ratio: naive = {F0} exteriors + {F0} x {n_t} x {n_freq} tank solves, ours "
-          f">= 1 exterior -> at most {F0} x (1 + tank BEM / exterior) = "
-          f"{F0 * (1 + float(np.mean(t['tank'])) / ext_mean):.1f} (with the naive exterior's mean; ours and "
-          f"the naive exteriors are one solve, their measured times scatter by ~10-20 %)")
-
+    print(f"ours : {t_ours:.1f} s  (one exterior solve of {n_freq} frequencies + FE tanks "
+          f"{', '.join(f'{x:.2f}' for x in t_fe)} s per filling, identical tanks shared; wall clock "
+          f"{wall_ours:.0f} s)")
+    print(f"   where our time goes: exterior BEM {t_ext_ours:.1f} s ({100 * t_ext_ours / t_ours:.0f} %; our run "
+          f"minus the same run with the exterior read from its cache, {t_warm:.1f} s), FE tanks {sum(t_fe):.1f} s "
+          f"({100 * sum(t_fe) / t_ours:.0f} %), the rest (meshes, balance checks, cache reading, assembly, RAOs) "
+          f"{rest:.1f} s ({100 * rest / t_ours:.0f} %)")
     e_ours = (t_ours - sum(t_fe)) / n_freq  # per-frequency cost of ours (exterior + assembly)
     f = float(np.mean(t_fe))
+    ours_x = TARGET_FREQUENCIES * e_ours + TARGET_FILLINGS * f
+    print(f"   unit costs: {e_ours:.2f} s/frequency (exterior + assembly, and its one-off meshing, checks and "
+          f"cache writes spread over the frequencies: conservative), FE tank {f:.2f} s/filling; extrapolated to "
+          f"{TARGET_FILLINGS} fillings x {TARGET_FREQUENCIES} frequencies: {TARGET_FREQUENCIES} x {e_ours:.2f} + "
+          f"{TARGET_FILLINGS} x {f:.2f} = {ours_x:.0f} s")
+
+    our_figures = dict(cpu=t_ours, wall=wall_ours, exterior=t_ext_ours, extrapolated=ours_x, relative=ours)
+    results, rel = {}, {}
+    for label, symmetric in BASELINES:
+        wall = time.perf_counter()
+        naive_bem, naive_fe, t, ext = naive_study(case, env, omega, HEADINGS, share_identical_tanks=quick,
+                                                  method=method, panel=TANK_PANEL, symmetric=symmetric)
+        wall_naive = time.perf_counter() - wall
+        rel[symmetric] = naive_bem
+        results[symmetric] = _print_baseline(label, symmetric, t, wall_naive, n_freq, quick, our_figures,
+                                             naive_bem, naive_fe, exterior_difference(motions, ext))
+    d_sym, _ = _rel_diff(rel[True], rel[False])
+    print(f"the two naive baselines' relative-motion RAOs differ by {d_sym:.1e} (the same panels solved with and "
+          f"without Capytaine's symmetries; not round-off on the coarse hulls' warped panels, see mirrored_full_mesh)")
+    naive = results[False]
+    return dict(ratio=naive["ratio"], ratio_extrapolated=naive["ratio_extrapolated"], diff=naive["diff"],
+                diff_fe=naive["diff_fe"], careful=results[True], baselines_diff=d_sym, convergence=conv)
+
+
+def _print_baseline(label: str, symmetric: bool, t: dict, wall_naive: float, n_freq: int, quick: bool,
+                    our: dict, naive_bem, naive_fe, d_ext: dict) -> dict:
+    """Print one naive baseline against ours (``our``: CPU and wall seconds, exterior BEM seconds,
+    extrapolated seconds, relative motions): its exterior's and RAOs' differences, measured reduced
+    ratio (CPU and wall), reduced-ratio ceiling and extrapolation to TARGET_FILLINGS x
+    TARGET_FREQUENCIES from its own unit costs; return the figures."""
+    t_ours, wall_ours, t_ext_ours, ours_x, ours = (our[k] for k in ("cpu", "wall", "exterior", "extrapolated",
+                                                                   "relative"))
+    n_t = t["n_tanks"]
+    t_naive = sum(t["ext"]) + sum(t["tank"])
+    d_bem, per_bem = _rel_diff(ours, naive_bem)
+    d_fe, _ = _rel_diff(ours, naive_fe)
+    mesh = "quarter" if symmetric else "full"
+    print(f"--- {label}")
+    print(f"   exterior {'y = 0 symmetric' if symmetric else 'full plain Mesh (mirrored_full_mesh)'}, {t['exterior_panels']} hull + lid "
+          f"panels; its coefficients against ours (last filling's solve), max |naive - ours| / max |ours|: "
+          f"{', '.join(f'{k} {v:.1e}' for k, v in d_ext.items())}")
+    print(f"   tank BEM at {TANK_PANEL} m, {mesh} mesh: max relative difference of the relative-motion RAOs, "
+          f"ours vs naive: {100 * d_bem:.2f} % ({'within' if d_bem <= TARGET_DIFF else 'NOT within'} the "
+          f"{100 * TARGET_DIFF:.0f} % target) [per dof: {', '.join(f'{k} {100 * v:.2f} %' for k, v in per_bem.items())}]"
+          f"; its exterior with our FE tanks (isolates the tank model): {d_fe:.1e} (largest at "
+          f"{_worst_omega(ours, naive_fe):.2f} rad/s)")
+    print(f"   naive: {t_naive:.1f} s  (per filling: exterior {', '.join(f'{x:.1f}' for x in t['ext'])} s; BEM tanks "
+          f"{', '.join(f'{x:.1f}' for x in t['tank'])} s = {n_t} tanks x {n_freq} frequencies, "
+          f"{', '.join(map(str, t['tank_panels']))} panels per tank"
+          f"{'; --quick: one BEM per filling, counted for each of the identical tanks' if quick else ''})")
+    print(f"   RATIO naive / ours, MEASURED on the reduced problem at equal accuracy: {t_naive / t_ours:.1f} "
+          f"(CPU seconds; wall clock {wall_naive:.0f} s / {wall_ours:.0f} s = {wall_naive / wall_ours:.1f})")
+    F0 = len(FILLINGS)
+    ext_mean = float(np.mean(t["ext"]))
+    print(f"   ceiling of the reduced ratio: naive = {F0} exteriors + {F0} x {n_t} x {n_freq} tank solves, ours "
+          f">= our exterior BEM E ({t_ext_ours:.1f} s) -> at most {F0} x (naive exterior + tank BEM per filling) / E "
+          f"= {F0 * (ext_mean + float(np.mean(t['tank']))) / t_ext_ours:.1f}")
     e_naive = ext_mean / n_freq
     # a tank BEM call = a one-off body set-up o + tau per frequency; with --quick one call per filling
     # serves its identical tanks but is counted for each, so the set-up is counted n_t times either way
@@ -348,42 +472,17 @@ def bench_study(quick: bool = False) -> dict:
     tau = (float(np.mean(t["tank"])) - n_t * o) / (n_t * n_freq)
     F, W = TARGET_FILLINGS, TARGET_FREQUENCIES
 
-    def naive_total(tanks: int, o_k: float, tau_k: float) -> float:
-        return F * (W * e_naive + tanks * (o_k + W * tau_k))
+    def naive_total(tanks: int) -> float:
+        return F * (W * e_naive + tanks * (o + W * tau))
 
-    ours_x = W * e_ours + F * f
-    naive_x = naive_total(n_t, o, tau)
-    print(f"unit costs: ours {e_ours:.2f} s/frequency (exterior + assembly, and its one-off meshing, checks "
-          f"and cache writes spread over the frequencies: conservative), FE tank {f:.2f} s/filling; "
-          f"naive exterior {e_naive:.2f} s/frequency/filling (its one-off set-up spread likewise), BEM tank "
-          f"{o:.2f} s/tank/filling (body set-up, measured alone) + {tau:.2f} s/tank/frequency")
-    print(f"extrapolated to {F} fillings x {W} frequencies: ours = {W} x {e_ours:.2f} + {F} x {f:.2f} = "
-          f"{ours_x:.0f} s; naive = {F} x ({W} x {e_naive:.2f} + {n_t} x ({o:.2f} + {W} x {tau:.2f})) = "
-          f"{naive_x:.0f} s; RATIO {naive_x / ours_x:.0f}")
-    print(f"   (same extrapolation with identical tanks shared by the naive user: "
-          f"{naive_total(1, o, tau) / ours_x:.0f})")
-
-    # the same naive tank BEM without the symmetry (a user who meshes the whole tank): its cost per
-    # frequency (a call minus its body set-up) measured on one tank at the sweep's filling and the
-    # reduced frequencies, against the quarter's; the naive totals modelled with that factor
-    lq = loaded_condition(case, lngc, SWEEP_FILLING).liquids[0]
-    mesh = lq.tank.closed_mesh(TANK_PANEL)
-    per_frequency, set_up = [], []
-    for sym in (True, False):
-        call = cpu_timed(bem_added_mass, mesh, lq.fill_height, omega, density=lq.density, symmetric=sym)[1]
-        set_up.append(cpu_timed(wetted_tank_body, mesh, lq.fill_height, sym)[1])
-        per_frequency.append(call - set_up[-1])
-    k = per_frequency[1] / per_frequency[0]
-    o_full = o * set_up[1] / set_up[0]
-    tank_frequencies = sum(t["tank"]) - n_t * sum(t["tank_once"])  # the quarter's per-frequency part
-    red = sum(t["ext"]) + len(t["ext"]) * n_t * o_full + k * tank_frequencies
-    print(f"full tank mesh instead of the quarter: {k:.2f} x the tank BEM time per frequency, body set-up "
-          f"{set_up[1]:.2f} s instead of {set_up[0]:.2f} s (one tank, {SWEEP_FILLING}, {n_freq} frequencies, "
-          f"measured one after the other): modelled reduced ratio {red / t_ours:.1f}, extrapolated "
-          f"{naive_total(n_t, o_full, k * tau) / ours_x:.0f} (tanks shared: "
-          f"{naive_total(1, o_full, k * tau) / ours_x:.0f})")
-    return dict(ratio=t_naive / t_ours, ratio_extrapolated=naive_x / ours_x, diff=d_bem, diff_fe=d_fe,
-                convergence=conv)
+    naive_x = naive_total(n_t)
+    print(f"   unit costs: exterior {e_naive:.2f} s/frequency/filling (its one-off set-up spread likewise), BEM "
+          f"tank {o:.2f} s/tank/filling (body set-up, measured alone) + {tau:.2f} s/tank/frequency")
+    print(f"   extrapolated to {F} fillings x {W} frequencies: naive = {F} x ({W} x {e_naive:.2f} + {n_t} x "
+          f"({o:.2f} + {W} x {tau:.2f})) = {naive_x:.0f} s; RATIO {naive_x / ours_x:.0f} (identical tanks "
+          f"shared by the naive user: {naive_total(1) / ours_x:.0f})")
+    return dict(ratio=t_naive / t_ours, wall_ratio=wall_naive / wall_ours, ratio_extrapolated=naive_x / ours_x,
+                diff=d_bem, diff_fe=d_fe, exterior_diff=d_ext)
 
 
 def main(argv: list[str] | None = None) -> None:
