@@ -88,8 +88,9 @@ HEADINGS = np.radians(np.arange(0.0, 181.0, 15.0))  # 13
 #: Issue 10's accuracy target: relative-motion RAOs of the naive way within 1 % of ours.
 TARGET_DIFF = 0.01
 #: Panel size [m] of the naive tank BEM: the coarsest of the measured sequence (3, 2, 1.5, 1.2, 1 m)
-#: whose relative-motion RAOs are within TARGET_DIFF of ours (2026-12-18, benchmarks/README.md).
-TANK_PANEL = 1.5
+#: whose relative-motion RAOs are within TARGET_DIFF of ours (2026-12-18, benchmarks/README.md; on
+#: the current LNGC hull 1.5 m gives 1.43 %, 1.2 m 0.76 %).
+TANK_PANEL = 1.2
 #: Convergence sweep: panel sizes [m], filling and frequencies [rad/s] (between the 50 % filling's
 #: first (0.80-0.84 rad/s) and second (1.25-1.31 rad/s) sloshing frequencies, and below the first).
 SWEEP_PANELS = (3.0, 2.0, 1.5, 1.2)
@@ -150,7 +151,7 @@ def _worst_omega(a, b) -> float:
     headings), the location of :func:`_rel_diff`'s maximum."""
     a, b = xr.align(a, b, join="exact")
     d = (np.abs(a - b) / np.abs(b).max(("wave_direction", "omega"))).max(("condition", "dof", "wave_direction"))
-    return float(d["omega"][int(d.argmax())])
+    return float(d["omega"][int(np.argmax(d.values))])
 
 
 def richardson(h, a) -> tuple[float, float]:
