@@ -2,9 +2,9 @@
 
 For every frequency the 6N radiation problems and the diffraction problems of all headings are
 solved together, as one multi-right-hand-side system (:mod:`offload.bem.batched`): one influence
-matrix, one factorisation, one back-substitution for all of them. The centreline symmetry of the meshes is used
-whenever the bodies keep it (Capytaine's ``ReflectionSymmetricMesh``). Results are cached per
-frequency (:mod:`offload.bem.cache`).
+matrix, one factorisation, one back-substitution for all of them. The centreline symmetry of the
+meshes is used whenever the bodies keep it (Capytaine's ``ReflectionSymmetricMesh``). Results are
+cached per frequency (:mod:`offload.bem.cache`).
 
 Output: an ``xarray.Dataset`` with coordinates ``omega`` [rad/s], ``wave_direction`` [rad],
 ``radiating_dof``, ``influenced_dof`` (Capytaine names; ``"{body}__Surge"`` for several bodies) and
@@ -218,7 +218,7 @@ class ExteriorTask(FrequencyTask):
 def exterior_key(bodies: list[BEMBody], env: Environment, headings: np.ndarray,
                  field_points: np.ndarray | None, method: str, deep_water_kh: float | None = None) -> str:
     """The cache key of an exterior computation (everything but the frequency). The deep-water
-    switch enters only when it is on, so the keys of existing caches stay valid."""
+    switch enters only when it is on: with it off the key is that of a run without the switch."""
     # "batched": the multi-right-hand-side solve (offload.bem.batched) rounds differently from
     # Capytaine's solve_all, whose results caches of earlier versions hold
     parts: list = [cpt.__version__, method, "prony-fortran", "batched", env.depth, env.rho, env.g,
