@@ -42,7 +42,7 @@ except ImportError:  # run as a script: python benchmarks/bench_bem.py
 
 from offload.bem.batched import solve_batch
 from offload.bem.bodies import BEMBody, capytaine_system
-from offload.bem.solve import _solve_one_frequency, bem_solver, solve_exterior
+from offload.bem.solve import _solve_one_frequency, bem_solver, frequency_problems, solve_exterior
 from offload.environment import Environment
 from offload.geometry.hulls import flng_hull, lngc_hull
 
@@ -232,16 +232,11 @@ def _scipy_lu_seconds(n: int, repeat: int = 2) -> float:
     return best
 
 
-def _problems(system, env: Environment, omega: float, headings) -> list:
-    common = dict(body=system, omega=omega, water_depth=env.capytaine_depth, rho=env.rho, g=env.g)
-    return ([cpt.RadiationProblem(radiating_dof=d, **common) for d in system.dofs]
-            + [cpt.DiffractionProblem(wave_direction=float(b), **common) for b in headings])
-
-
 def capytaine_solve_all(solver, system, env: Environment, omega: float, headings) -> list:
     """Capytaine's own path: ``solve_all`` of 6N radiation + the diffraction problems, one
     back-substitution per problem (its timer records the shares)."""
-    return solver.solve_all(_problems(system, env, omega, headings), progress_bar=False, _check_wavelength=False)
+    return solver.solve_all(frequency_problems(system, env, omega, headings), progress_bar=False,
+                            _check_wavelength=False)
 
 
 def _forces_by_problem(results) -> dict:
@@ -256,9 +251,9 @@ def _batch_gain(bodies, env: Environment, method: str, tag: str) -> float:
     relative difference of their forces."""
     system = capytaine_system(bodies)
     headings = np.radians(np.arange(0.0, 360.0, 5.0))
-    solve_batch(bem_solver(method), _problems(system, env, 1.05 * OMEGA, headings[:1]))  # lazy geometry
+    solve_batch(bem_solver(method), frequency_problems(system, env, 1.05 * OMEGA, headings[:1]))  # lazy geometry
     ref, t_all = timed(capytaine_solve_all, bem_solver(method), system, env, OMEGA, headings)
-    ours, t_batch = timed(solve_batch, bem_solver(method), _problems(system, env, OMEGA, headings))
+    ours, t_batch = timed(solve_batch, bem_solver(method), frequency_problems(system, env, OMEGA, headings))
     f, g = _forces_by_problem(ours), _forces_by_problem(ref)
     diff = max(np.abs(f[k] - g[k]).max() for k in g) / max(np.abs(v).max() for v in g.values())
     print(f"  {tag}, N={matrix_size(bodies)}: solve_all {t_all:.2f} s, batched {t_batch:.2f} s: "

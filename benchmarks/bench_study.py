@@ -73,7 +73,7 @@ except ImportError:  # run as a script: python benchmarks/bench_study.py
     from benchmarks import header, quiet_capytaine
 
 from offload.bem.bodies import BEMBody, capytaine_system
-from offload.bem.solve import bem_solver
+from offload.bem.solve import bem_solver, frequency_problems
 from offload.case import load_case
 from offload.interaction import transfer_study
 from offload.motions.multi_body import coupled_raos
@@ -243,10 +243,7 @@ def naive_exterior(bodies: list[BEMBody], env, omega, headings, method: str) -> 
     depth ``env.depth``. Returns added mass, radiation damping and excitation force with string dof
     labels, as :func:`offload.bem.solve.solve_exterior` does."""
     system = capytaine_system(bodies)
-    common = dict(body=system, water_depth=env.capytaine_depth, rho=env.rho, g=env.g)
-    problems = [cpt.RadiationProblem(omega=float(w), radiating_dof=d, **common) for w in omega for d in system.dofs]
-    problems += [cpt.DiffractionProblem(omega=float(w), wave_direction=float(b), **common)
-                 for w in omega for b in headings]
+    problems = [p for w in omega for p in frequency_problems(system, env, w, headings)]
     ds = cpt.assemble_dataset(bem_solver(method).solve_all(problems, progress_bar=False), hydrostatics=False)
     ds = ds[list(EXTERIOR_COEFFICIENTS)]
     return ds.assign_coords(radiating_dof=ds["radiating_dof"].values.astype(str),

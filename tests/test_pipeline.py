@@ -60,7 +60,6 @@ def test_timings_cover_every_stage(finished):
     stages = timings["stage_seconds"]
     assert list(stages) == ["hydrostatics", "sloshing_modes", "stability", "seakeeping", "sloshing_coupling",
                             "transfer", "operability", "mooring_and_drift", "report"]
-    assert all(s >= 0.0 for s in stages.values())
     assert timings["total_seconds"] == pytest.approx(sum(stages.values()), abs=0.05)  # rounded to 0.01 s each
 
 

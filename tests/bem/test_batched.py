@@ -16,11 +16,12 @@ from capytaine.tools.block_circulant_matrices import BlockCirculantMatrix, lu_de
 
 from offload.bem.batched import lu_solve, matmul, solve_batch
 from offload.bem.bodies import BEMBody, capytaine_system
-from offload.bem.solve import bem_solver
+from offload.bem.solve import bem_solver, frequency_problems
+from offload.environment import Environment
 from offload.errors import InputError
 from offload.geometry.hulls import BoxHullParameters, build_hull
 
-DEPTH, OMEGA = 30.0, 0.9
+ENV, OMEGA = Environment(depth=30.0, rho=1025.0, g=9.81), 0.9
 HEADINGS = np.radians([0.0, 30.0, 90.0, 150.0, 180.0])
 
 
@@ -29,10 +30,8 @@ def barge():
     return build_hull(BoxHullParameters(length=40.0, breadth=12.0, draft=4.0, depth=8.0), 4.0)
 
 
-def _problems(system, omega=OMEGA, depth=DEPTH):
-    common = dict(body=system, omega=omega, water_depth=depth, rho=1025.0, g=9.81)
-    return ([cpt.RadiationProblem(radiating_dof=d, **common) for d in system.dofs]
-            + [cpt.DiffractionProblem(wave_direction=float(b), **common) for b in HEADINGS])
+def _problems(system, omega=OMEGA):
+    return frequency_problems(system, ENV, omega, HEADINGS)
 
 
 def _forces(results) -> np.ndarray:
@@ -85,3 +84,14 @@ def test_problems_of_different_frequencies_are_refused(barge):
     mixed = _problems(system)[:2] + _problems(system, omega=1.1)[:1]
     with pytest.raises(InputError, match="one body, frequency"):
         solve_batch(bem_solver(), mixed)
+
+
+@pytest.mark.parametrize("method", ["indirect", "direct"])
+def test_doubly_symmetric_body_takes_the_general_path(barge, method):
+    # x = 0 and y = 0 symmetry: Capytaine's nested block-circulant matrices, solved column by column
+    from offload.sloshing.bem_tank import _quarter_symmetric
+
+    mesh = _quarter_symmetric(barge.wetted.merged())
+    assert isinstance(mesh.half, cpt.ReflectionSymmetricMesh)  # nested: the engine's nested branch
+    system = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(), name="barge")
+    _check_equal(system, method)

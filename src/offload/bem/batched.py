@@ -15,7 +15,7 @@ round-off (tests/bem/test_batched.py).
 Block structure: Capytaine returns, for meshes with the y = 0 symmetry, block-circulant matrices
 (``BlockCirculantMatrix``) and factorises them block-diagonally after a discrete Fourier transform
 over the blocks; both are done here for a matrix right-hand side. Other structures (nested
-symmetries) fall back to one column at a time.
+symmetries) fall back to one column at a time (tested on a doubly symmetric body).
 """
 
 from __future__ import annotations

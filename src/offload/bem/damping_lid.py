@@ -45,7 +45,7 @@ from capytaine.bem.airy_waves import airy_waves_free_surface_elevation
 
 from offload.bem.bodies import BEMBody, mesh_fingerprint
 from offload.bem.cache import FrequencyCache, content_hash, default_cache_dir
-from offload.bem.solve import check_frequencies, check_headings, exterior_key
+from offload.bem.solve import check_frequencies, check_headings, exterior_key, frequency_problems
 from offload.bem.solve import green_function as project_green_function
 from offload.bem.sweep import FrequencyTask, solve_frequencies
 from offload.environment import Environment
@@ -92,17 +92,10 @@ def _check_points(field_points) -> np.ndarray | None:
     return np.column_stack([p[:, 0], p[:, 1], np.zeros(len(p))])
 
 
-def _problems(system, env: Environment, omega: float, headings: np.ndarray) -> list:
-    common = dict(body=system, omega=omega, water_depth=env.capytaine_depth, rho=env.rho, g=env.g)
-    problems = [cpt.RadiationProblem(radiating_dof=dof, **common) for dof in system.dofs]
-    problems += [cpt.DiffractionProblem(wave_direction=float(b), **common) for b in headings]
-    return problems
-
-
 def _solve_frequency(gf, system, env: Environment, omega: float, headings: np.ndarray, lid: cpt.Mesh,
                      kappa: complex, points: np.ndarray | None, keep_potentials: bool) -> xr.Dataset:
     """Assemble and solve the lid-augmented direct boundary integral equation at one frequency."""
-    problems = _problems(system, env, omega, headings)
+    problems = frequency_problems(system, env, omega, headings)
     body_mesh = system.mesh_including_lid.merged()
     gfp = dict(free_surface=0.0, water_depth=env.capytaine_depth, wavenumber=problems[0].wavenumber)
     nb, nl = body_mesh.nb_faces, lid.nb_faces

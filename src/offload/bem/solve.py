@@ -151,12 +151,20 @@ def check_deep_water_kh(deep_water_kh: float | None, field: str = "deep_water_kh
     return require_range(field, deep_water_kh, MIN_DEEP_WATER_KH, MAX_DEEP_WATER_KH)
 
 
+def frequency_problems(system, env: Environment, omega: float, headings, water_depth: float | None = None) -> list:
+    """The Capytaine problems of one frequency ``omega`` [rad/s]: radiation of every dof of
+    ``system``, then diffraction for every heading [rad]; at ``water_depth`` [m] (default the
+    environment's, Capytaine's ``inf`` for deep water)."""
+    depth = env.capytaine_depth if water_depth is None else water_depth
+    common = dict(body=system, omega=float(omega), water_depth=depth, rho=env.rho, g=env.g)
+    return ([cpt.RadiationProblem(radiating_dof=dof, **common) for dof in system.dofs]
+            + [cpt.DiffractionProblem(wave_direction=float(b), **common) for b in headings])
+
+
 def _solve_one_frequency(solver, system, env: Environment, omega: float, headings: np.ndarray,
                          field_points: np.ndarray | None, deep_water_kh: float | None = None) -> xr.Dataset:
     depth = np.inf if uses_deep_water(omega, env, deep_water_kh)[0] else env.capytaine_depth
-    common = dict(body=system, omega=omega, water_depth=depth, rho=env.rho, g=env.g)
-    problems = [cpt.RadiationProblem(radiating_dof=dof, **common) for dof in system.dofs]
-    problems += [cpt.DiffractionProblem(wave_direction=float(b), **common) for b in headings]
+    problems = frequency_problems(system, env, omega, headings, depth)
     results = solve_batch(solver, problems, keep_details=field_points is not None)
     ds = cpt.assemble_dataset(results, hydrostatics=False)
     keep = ["added_mass", "radiation_damping", "Froude_Krylov_force", "diffraction_force"]
@@ -324,8 +332,5 @@ def solve_with_details(bodies: list[BEMBody], env: Environment, omega: Sequence[
     solver = bem_solver("indirect")
     results = []
     for om in tqdm(sorted(w), desc=description, unit="freq", disable=not progress, leave=False):
-        common = dict(body=system, omega=float(om), water_depth=env.capytaine_depth, rho=env.rho, g=env.g)
-        problems = [cpt.RadiationProblem(radiating_dof=dof, **common) for dof in system.dofs]
-        problems += [cpt.DiffractionProblem(wave_direction=float(x), **common) for x in b]
-        results += solve_batch(solver, problems, keep_details=True)
+        results += solve_batch(solver, frequency_problems(system, env, om, b), keep_details=True)
     return solver, results
