@@ -19,7 +19,7 @@ import xarray as xr
 from scipy import integrate
 
 from offload.drift.far_field import far_field_mean_drift, split_results
-from offload.drift.near_field import near_field_mean_drift
+from offload.drift.near_field import flow_operators, near_field_mean_drift
 from offload.errors import InputError
 
 
@@ -28,7 +28,9 @@ def mean_drift_from_results(solver, results: Sequence, rao: xr.DataArray | None 
     """Far-field and near-field mean drift of one body from solved Capytaine problems.
 
     Args:
-        solver: the ``capytaine.BEMSolver`` used (near field evaluates the flow with its engine).
+        solver: the ``capytaine.BEMSolver`` used (near field evaluates the flow with its engine:
+            one build of :func:`~offload.drift.near_field.flow_operators` per frequency, shared by
+            its headings).
         results: radiation (one per rigid-body dof, if the body moves) and diffraction results of
             the same body, any frequencies and headings, solved with ``keep_details=True``
             (indirect method).
@@ -50,7 +52,12 @@ def mean_drift_from_results(solver, results: Sequence, rao: xr.DataArray | None 
         return out
     nf = np.full((ff.sizes["omega"], ff.sizes["wave_direction"], 3), np.nan)
     omegas, betas = ff["omega"].values, ff["wave_direction"].values
-    for d in dif:
+    ops = None
+    # by frequency, so that one build of the flow operators serves all headings of a frequency and
+    # only one frequency's operators are held at a time
+    for d in sorted(dif, key=lambda r: r.omega):
+        if ops is None or not ops.serves(d):
+            ops = flow_operators(solver, d)
         i = int(np.argmin(np.abs(omegas - d.omega)))
         j = int(np.argmin(np.abs(betas - d.wave_direction)))
         rads = [r for r in rad if np.isclose(r.omega, d.omega)]
@@ -58,7 +65,7 @@ def mean_drift_from_results(solver, results: Sequence, rao: xr.DataArray | None 
         if rao is not None:
             x = rao.sel(omega=d.omega, wave_direction=d.wave_direction, method="nearest")
             motion = {str(dof): complex(x.sel(radiating_dof=dof)) for dof in x["radiating_dof"].values}
-        nf[i, j] = near_field_mean_drift(solver, d, rads, motion, rotation_center)
+        nf[i, j] = near_field_mean_drift(solver, d, rads, motion, rotation_center, operators=ops)
     for k, c in enumerate(("surge", "sway", "yaw")):
         out[f"near_field_{c}"] = (("omega", "wave_direction"), nf[..., k])
     if rao is not None:  # docs/mooring.md: up to a factor 2 off on a moving non-round hull

@@ -36,11 +36,18 @@ panel centres, normal part replaced by the exact body boundary condition (0 for 
 -i omega n_j per unit motion for radiation). (Evaluating the tangential part off the hull and
 extrapolating to the wall was tried: better on the wall-sided bottom-mounted cylinder, but 17 % off
 at the floating cylinder's heave resonance, where the flow round the bilge corner is singular.)
+
+The influence operators that turn a source distribution into these velocities and waterline
+potentials depend on the body, the frequency and the water depth only, not on the heading or the
+radiating dof: :func:`flow_operators` builds them once per (body, frequency), with rows on the hull
+panels only (the sources stay on the hull and the lid), and every result of that frequency reuses
+them (:func:`offload.drift.mean_drift.mean_drift_from_results` groups the results so).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 from capytaine.bem.airy_waves import airy_waves_potential, airy_waves_velocity
@@ -87,8 +94,143 @@ def _moment_arm(points: np.ndarray, normals: np.ndarray, r0: np.ndarray) -> np.n
     return d[:, 0] * normals[:, 1] - d[:, 1] * normals[:, 0]
 
 
+@dataclass(frozen=True)
+class FlowOperators:
+    """Influence operators of one body at one frequency and water depth, shared by every diffraction
+    and radiation result solved there (:func:`flow_operators`).
+
+    A body whose hull and lid mesh has a reflection symmetry (Capytaine's ``ReflectionSymmetricMesh``,
+    plane y = 0 or x = 0, reflection R) has rows on its first half only: the Green function of a
+    free surface over a flat bed keeps its value under R applied to both points, so
+    grad G(R p, q) = R grad G(p, R q) and the velocity at the mirrored panel R p of a source
+    distribution sigma is R times the velocity at p of the mirrored distribution (the halves of
+    sigma swapped); the same for the potential at the waterline points.
+
+    Attributes:
+        body: the Capytaine ``FloatingBody`` they were built for.
+        wavenumber: wavenumber k of the Green function [rad/m].
+        water_depth: water depth [m] (``inf`` for deep water); free_surface: its z [m].
+        columns: face of the joined hull and lid mesh (``body.mesh_including_lid``, merged) carried
+            by each column: the rows' hull faces first (Capytaine adds the self-influence term on the
+            leading diagonal), then the lid's; with a symmetry, the first half so ordered, then its
+            mirror image face by face.
+        reflection: diagonal of R (3,) for a symmetric body, None otherwise.
+        gradient: (3, n_rows, n_sources) gradient of the Green function's source integrals at the
+            centres of the hull panels of the rows [1/m]: all hull panels, or those of the first half.
+        waterline_starts, waterline_ends: (n_edges, 3) end points of the hull's waterline edges [m]
+            (with a symmetry: the first half's edges, then their mirror images).
+        waterline_normals: (n_edges, 2) unit horizontal normals of those edges, out of the body.
+        waterline_points: (3 n_edges, 3) Simpson points: all starts, all midpoints, all ends [m].
+        waterline_potential: (n_points, n_sources) source integrals of the Green function at the
+            distinct Simpson points of the rows' edges [m]; waterline_index: the distinct point of
+            each of those edges' Simpson points (starts, midpoints, ends).
+    """
+
+    body: object
+    wavenumber: float
+    water_depth: float
+    free_surface: float
+    columns: np.ndarray
+    reflection: np.ndarray | None
+    gradient: np.ndarray
+    waterline_starts: np.ndarray
+    waterline_ends: np.ndarray
+    waterline_normals: np.ndarray
+    waterline_points: np.ndarray
+    waterline_potential: np.ndarray
+    waterline_index: np.ndarray
+
+    def serves(self, result) -> bool:
+        """Whether ``result`` was solved at this wavenumber, depth and free surface on this body (the
+        same object, or one with the same panels)."""
+        body = result.problem.body
+        same_body = body is self.body or np.array_equal(
+            _plain_mesh(body.mesh_including_lid).faces_centers, _plain_mesh(self.body.mesh_including_lid).faces_centers)
+        return (same_body and result.free_surface == self.free_surface and result.water_depth == self.water_depth
+                and bool(np.isclose(result.encounter_wavenumber, self.wavenumber, rtol=1e-12, atol=0.0)))
+
+    def flow(self, result) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(velocity (n_hull, 3) [m/s] at the hull panel centres, potential on the hull panels
+        (n_hull,) [m^2/s], both in the order of ``body.mesh``'s faces; potential at
+        ``waterline_points`` (3 n_edges,) [m^2/s]) of ``result``'s source distribution, per unit
+        wave or motion amplitude as the result."""
+        if not self.serves(result):
+            raise InputError("operators", "built for another body, frequency or water depth than the result "
+                                          f"(omega {result.omega!r} rad/s); build them with flow_operators(solver, result)")
+        sigma = np.asarray(result.sources)[self.columns]
+        vel = np.stack([self.gradient[k] @ sigma for k in range(3)], axis=-1)
+        wl = (self.waterline_potential @ sigma)[self.waterline_index]
+        if self.reflection is not None:
+            mirrored = np.roll(sigma, sigma.size // 2)  # the two halves swapped
+            vel = np.concatenate([vel, np.stack([self.gradient[k] @ mirrored for k in range(3)], axis=-1)
+                                  * self.reflection])
+            wl_mirrored = (self.waterline_potential @ mirrored)[self.waterline_index]
+            # (starts, midpoints, ends) of the first half's edges, each followed by its mirror's
+            wl = np.concatenate([wl.reshape(3, -1), wl_mirrored.reshape(3, -1)], axis=1).ravel()
+        phi = np.asarray(result.potential)[np.asarray(self.body.hull_mask)]
+        return vel, phi, wl
+
+
+def _simpson_points(starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
+    """All starts, all midpoints, all ends of the edges, on z = 0 [m] (3 n, 3)."""
+    points = np.concatenate([starts, 0.5 * (starts + ends), ends])
+    points[:, 2] = 0.0
+    return points
+
+
+def _reflection(mesh, full, mask: np.ndarray) -> np.ndarray | None:
+    """Diagonal of the reflection of a ``ReflectionSymmetricMesh`` whose merged faces ``full`` are its
+    first half then the mirror image face by face (hull ``mask`` alike in both), else None."""
+    from capytaine.meshes.symmetric_meshes import ReflectionSymmetricMesh
+
+    if not isinstance(mesh, ReflectionSymmetricMesh) or mesh.plane not in ("xOz", "yOz"):
+        return None
+    r = np.array([1.0, -1.0, 1.0]) if mesh.plane == "xOz" else np.array([-1.0, 1.0, 1.0])
+    half = full.nb_faces // 2
+    c = full.faces_centers
+    if (2 * half != full.nb_faces or not np.array_equal(mask[:half], mask[half:])
+            or not np.allclose(c[half:], c[:half] * r, rtol=0.0, atol=1e-9 * np.abs(c).max())):
+        return None
+    return r
+
+
+def flow_operators(solver, result) -> FlowOperators:
+    """Build the :class:`FlowOperators` of ``result``'s body at its frequency and water depth with
+    ``solver``'s engine (Capytaine's ``build_fullK_matrix`` and ``build_S_matrix``): the Green
+    function's gradient with rows on the hull panels only (the lid's rows are never used), and on
+    the first half only for a symmetric mesh, and its potential at the distinct Simpson points of
+    the waterline edges of those panels; columns on the hull and the lid, where the sources live.
+    ``result`` is any diffraction or radiation result of that body and frequency."""
+    body = result.problem.body
+    full = _plain_mesh(body.mesh_including_lid)
+    mask = np.asarray(body.hull_mask)
+    reflection = _reflection(body.mesh_including_lid, full, mask)
+    part = mask if reflection is None else mask[:mask.size // 2]
+    order = np.concatenate([np.flatnonzero(part), np.flatnonzero(~part)])
+    columns = order if reflection is None else np.concatenate([order, order + part.size])
+    sources = full if np.array_equal(columns, np.arange(full.nb_faces)) else full.extract_faces(columns)
+    rows = sources.extract_faces(np.arange(np.count_nonzero(part)))
+    s, e, nw = waterline_edges(rows)
+    # an edge's start is its neighbour's end: evaluate each distinct point once
+    distinct, index = np.unique(_simpson_points(s, e), axis=0, return_inverse=True)
+    gf = dict(free_surface=result.free_surface, water_depth=result.water_depth,
+              wavenumber=result.encounter_wavenumber)
+    gradient = solver.engine.build_fullK_matrix(rows, sources, **gf)
+    # np.array: above 500 points Capytaine returns a LazyMatrix that rebuilds its rows on every product
+    S_wl = np.array(solver.engine.build_S_matrix(distinct, sources, **gf))
+    if reflection is not None:
+        s, e, nw = np.concatenate([s, s * reflection]), np.concatenate([e, e * reflection]), \
+            np.concatenate([nw, nw * reflection[:2]])
+    return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
+                         water_depth=float(result.water_depth), free_surface=float(result.free_surface),
+                         columns=columns, reflection=reflection, gradient=gradient, waterline_starts=s,
+                         waterline_ends=e, waterline_normals=nw, waterline_points=_simpson_points(s, e),
+                         waterline_potential=S_wl, waterline_index=index.ravel())
+
+
 def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion: dict[str, complex] | None = None,
-                          rotation_center=None, return_terms: bool = False):
+                          rotation_center=None, return_terms: bool = False,
+                          operators: FlowOperators | None = None):
     """Mean drift (Fx [N/m^2], Fy [N/m^2], Mz [N m/m^2]) per unit wave amplitude squared on one body
     in one regular wave, by Pinkster's near-field pressure integration (terms in the module
     docstring); Mz about the origin of the global axes (as the far field's).
@@ -104,6 +246,8 @@ def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion:
             ``rotation_center`` (Capytaine's rigid-body dofs), else the origin.
         return_terms: also return the four terms as a (4, 3) array (Mz about the origin, the
             transfer r0 x F counted with each term).
+        operators: the body's :class:`FlowOperators` at this frequency, to share one build between
+            the results of a frequency (e.g. its headings); None: built here from ``diffraction``.
     """
     motion = dict(motion or {})
     body = diffraction.problem.body
@@ -122,26 +266,18 @@ def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion:
     unknown = [d for d in motion if d not in _TRANSLATIONS + _ROTATIONS]
     if unknown:
         raise InputError("motion", f"unknown dof name(s) {unknown}; use {_TRANSLATIONS + _ROTATIONS}")
+    ops = flow_operators(solver, diffraction) if operators is None else operators
     hull = _plain_mesh(body.mesh)
-    full = _plain_mesh(body.mesh_including_lid)
-    mask = np.asarray(body.hull_mask)
     c, n, A = hull.faces_centers, hull.faces_normals, hull.faces_areas
     pb = diffraction.problem
-    s, e, nw = waterline_edges(hull)
+    s, e, nw, wl_pts = ops.waterline_starts, ops.waterline_ends, ops.waterline_normals, ops.waterline_points
     length = np.linalg.norm(e - s, axis=1)
-    wl_pts = np.concatenate([s, 0.5 * (s + e), e])
-    wl_pts[:, 2] = 0.0
-    # influence matrices shared by every result of this body and frequency (one build, many flows)
-    gf = dict(free_surface=diffraction.free_surface, water_depth=diffraction.water_depth,
-              wavenumber=diffraction.encounter_wavenumber)
-    gradG = solver.engine.build_fullK_matrix(full, full, **gf)
-    S_wl = solver.engine.build_S_matrix(wl_pts, full, **gf)
     moving = [(d, a) for d, a in motion.items() if a != 0]
 
     def flow(result):
-        vel = np.stack([gradG[k] @ result.sources for k in range(3)], axis=-1)[mask]
+        vel, phi, phi_wl = ops.flow(result)
         vel -= np.sum(vel * n, axis=1)[:, None] * n  # tangential part; normal part set exactly below
-        return vel, np.asarray(result.potential)[mask], S_wl @ result.sources
+        return vel, phi, phi_wl
 
     v, phi_hull, phi_wl = flow(diffraction)
     v_inc = airy_waves_velocity(c, pb)
