@@ -1,19 +1,20 @@
 """The near field's flow operators (offload.drift.near_field.flow_operators): built once per body and
 frequency with rows on the hull panels only, they must give what the full build on hull and lid,
 masked to the hull afterwards, gives, and the drift computed with one shared build per frequency
-must equal the drift computed result by result.
+must equal the drift computed result by result and the drift from operators built the former way.
 
 Body: the y = 0 symmetric box barge with its exact lid, as the FLNG is meshed: the joined mesh of
-hull and lid interleaves their halves (hull half, lid half, hull half, lid half), the columns of
-the hull-row build must be reordered (Capytaine adds the self-influence term on the leading
-diagonal) and the rows of the second half come from the first half's by the reflection; and the
-same barge on plain (merged) meshes, hull faces first, every hull row built. Tolerance 1e-10 relative: both paths evaluate the same Green-function integrals
-panel by panel; only the order of the sums in the products differs (round-off ~1e-14).
+hull and lid interleaves their halves (hull half, lid half, hull half, lid half), and the columns
+of the hull-row build must be reordered (Capytaine adds the self-influence term on the leading
+diagonal); and the same barge on plain (merged) meshes, hull faces first.
+
+Tolerance 1e-10 relative: both paths evaluate the same Green-function integrals panel by panel;
+only the order of the sums in the products differs (measured: velocities and waterline potentials
+1e-15 relative on the symmetric barge, 0 on the plain one).
 """
 
 from __future__ import annotations
 
-import dataclasses
 import logging
 
 import capytaine as cpt
@@ -22,6 +23,7 @@ import pytest
 import xarray as xr
 from capytaine.bem.problems_and_results import DiffractionResult, RadiationResult
 
+from benchmarks.bench_drift import full_mesh_operators
 from offload.bem.bodies import BEMBody
 from offload.bem.solve import solve_with_details
 from offload.drift.mean_drift import mean_drift_from_results
@@ -77,10 +79,7 @@ def test_hull_rows_equal_the_full_build_masked(barge_results):
     gf = dict(free_surface=0.0, water_depth=ENV.depth, wavenumber=at_first[0].encounter_wavenumber)
     grad_full = solver.engine.build_fullK_matrix(full, full, **gf)
     S_full = solver.engine.build_S_matrix(ops.waterline_points, full, **gf)
-    # rows on the hull panels only, and on the first half of a symmetric body
-    symmetric = ops.reflection is not None
-    assert symmetric == isinstance(body.mesh_including_lid, cpt.ReflectionSymmetricMesh)
-    assert ops.gradient.shape == (3, mask.sum() // (2 if symmetric else 1), full.nb_faces)
+    assert ops.gradient.shape == (3, mask.sum(), full.nb_faces)  # rows on the hull panels only
     for r in at_first:  # 6 radiation results and 2 diffraction results
         vel, phi, phi_wl = ops.flow(r)
         ref = np.stack([grad_full[k] @ r.sources for k in range(3)], axis=-1)[mask]
@@ -91,25 +90,11 @@ def test_hull_rows_equal_the_full_build_masked(barge_results):
         np.testing.assert_array_equal(phi, np.asarray(r.potential)[mask])
 
 
-def _full_build_operators(solver, result):
-    """The operators as they were built before rows were restricted: gradient on every panel of hull
-    and lid (columns in the mesh's order), then the hull rows taken; potential at every waterline
-    Simpson point."""
-    ops = flow_operators(solver, result)
-    body = result.problem.body
-    full = body.mesh_including_lid.merged()
-    gf = dict(free_surface=0.0, water_depth=ENV.depth, wavenumber=result.encounter_wavenumber)
-    gradient = solver.engine.build_fullK_matrix(full, full, **gf)[:, np.asarray(body.hull_mask)]
-    S_wl = solver.engine.build_S_matrix(ops.waterline_points, full, **gf)
-    return dataclasses.replace(ops, columns=np.arange(full.nb_faces), reflection=None, gradient=gradient,
-                               waterline_potential=S_wl, waterline_index=np.arange(len(ops.waterline_points)))
-
-
 @pytest.mark.parametrize("moving", [False, True])
 def test_shared_operators_equal_result_by_result(barge_results, moving):
     # mean_drift_from_results builds the operators once per frequency for both headings; calling
     # near_field_mean_drift per diffraction result without them builds them per call; and with
-    # the former full-mesh operators
+    # the operators built the former way (every row of hull and lid, then the hull rows taken)
     solver, results = barge_results
     rao = _synthetic_rao(results) if moving else None
     shared = mean_drift_from_results(solver, results, rao)
@@ -121,7 +106,7 @@ def test_shared_operators_equal_result_by_result(barge_results, moving):
             motion = {str(k): complex(x.sel(radiating_dof=k)) for k in x["radiating_dof"].values}
         one = near_field_mean_drift(solver, d, rads if moving else (), motion)
         former = near_field_mean_drift(solver, d, rads if moving else (), motion,
-                                       operators=_full_build_operators(solver, d))
+                                       operators=full_mesh_operators(solver, d))
         got = np.array([float(shared[f"near_field_{c}"].sel(omega=d.omega, wave_direction=d.wave_direction))
                         for c in ("surge", "sway", "yaw")])
         # relative to the force |F| (the yaw moment to |F| times the barge's length, 40 m)
@@ -130,6 +115,23 @@ def test_shared_operators_equal_result_by_result(barge_results, moving):
         for ref in (one, former):
             err = np.abs(got - ref) / (force * np.array([1.0, 1.0, 40.0]))
             assert np.all(err < RTOL), (d.omega, d.wave_direction, err)
+
+
+def test_one_build_per_frequency(barge_results, monkeypatch):
+    # 2 frequencies x 2 headings, results in solve order (a frequency's together) and with the
+    # frequencies alternating (by heading, then frequency)
+    import offload.drift.mean_drift as mean_drift
+
+    solver, results = barge_results
+    dif = [r for r in results if isinstance(r, DiffractionResult)]
+    alternating = sorted(dif, key=lambda r: (r.wave_direction, r.omega)) + [r for r in results if r not in dif]
+    assert [r.omega for r in alternating[:4]] == [OMEGAS[0], OMEGAS[1]] * 2
+    builds = []
+    monkeypatch.setattr(mean_drift, "flow_operators", lambda s, r: builds.append(r.omega) or flow_operators(s, r))
+    for order in (results, alternating):
+        builds.clear()
+        mean_drift_from_results(solver, order, None)
+        assert sorted(builds) == sorted(OMEGAS)
 
 
 def test_operators_of_another_frequency_are_refused(barge_results):

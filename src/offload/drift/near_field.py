@@ -99,31 +99,21 @@ class FlowOperators:
     """Influence operators of one body at one frequency and water depth, shared by every diffraction
     and radiation result solved there (:func:`flow_operators`).
 
-    A body whose hull and lid mesh has a reflection symmetry (Capytaine's ``ReflectionSymmetricMesh``,
-    plane y = 0 or x = 0, reflection R) has rows on its first half only: the Green function of a
-    free surface over a flat bed keeps its value under R applied to both points, so
-    grad G(R p, q) = R grad G(p, R q) and the velocity at the mirrored panel R p of a source
-    distribution sigma is R times the velocity at p of the mirrored distribution (the halves of
-    sigma swapped); the same for the potential at the waterline points.
-
     Attributes:
         body: the Capytaine ``FloatingBody`` they were built for.
         wavenumber: wavenumber k of the Green function [rad/m].
         water_depth: water depth [m] (``inf`` for deep water); free_surface: its z [m].
         columns: face of the joined hull and lid mesh (``body.mesh_including_lid``, merged) carried
-            by each column: the rows' hull faces first (Capytaine adds the self-influence term on the
-            leading diagonal), then the lid's; with a symmetry, the first half so ordered, then its
-            mirror image face by face.
-        reflection: diagonal of R (3,) for a symmetric body, None otherwise.
-        gradient: (3, n_rows, n_sources) gradient of the Green function's source integrals at the
-            centres of the hull panels of the rows [1/m]: all hull panels, or those of the first half.
-        waterline_starts, waterline_ends: (n_edges, 3) end points of the hull's waterline edges [m]
-            (with a symmetry: the first half's edges, then their mirror images).
+            by each column: the hull faces first (Capytaine adds the self-influence term on the
+            leading diagonal; a symmetric body's joined mesh interleaves halves of hull and lid),
+            then the lid's.
+        gradient: (3, n_hull, n_sources) gradient of the Green function's source integrals at the
+            hull panel centres [1/m], rows in the order of ``body.mesh``'s faces.
+        waterline_starts, waterline_ends: (n_edges, 3) end points of the hull's waterline edges [m].
         waterline_normals: (n_edges, 2) unit horizontal normals of those edges, out of the body.
         waterline_points: (3 n_edges, 3) Simpson points: all starts, all midpoints, all ends [m].
         waterline_potential: (n_points, n_sources) source integrals of the Green function at the
-            distinct Simpson points of the rows' edges [m]; waterline_index: the distinct point of
-            each of those edges' Simpson points (starts, midpoints, ends).
+            distinct ones of those points [m]; waterline_index: the distinct point of each.
     """
 
     body: object
@@ -131,7 +121,6 @@ class FlowOperators:
     water_depth: float
     free_surface: float
     columns: np.ndarray
-    reflection: np.ndarray | None
     gradient: np.ndarray
     waterline_starts: np.ndarray
     waterline_ends: np.ndarray
@@ -156,19 +145,12 @@ class FlowOperators:
         wave or motion amplitude as the result."""
         if not self.serves(result):
             raise InputError("operators", "built for another body, frequency or water depth than the result "
-                                          f"(omega {result.omega!r} rad/s); build them with flow_operators(solver, result)")
+                                          f"(omega {result.omega!r} rad/s); build them with "
+                                          "flow_operators(solver, result)")
         sigma = np.asarray(result.sources)[self.columns]
         vel = np.stack([self.gradient[k] @ sigma for k in range(3)], axis=-1)
-        wl = (self.waterline_potential @ sigma)[self.waterline_index]
-        if self.reflection is not None:
-            mirrored = np.roll(sigma, sigma.size // 2)  # the two halves swapped
-            vel = np.concatenate([vel, np.stack([self.gradient[k] @ mirrored for k in range(3)], axis=-1)
-                                  * self.reflection])
-            wl_mirrored = (self.waterline_potential @ mirrored)[self.waterline_index]
-            # (starts, midpoints, ends) of the first half's edges, each followed by its mirror's
-            wl = np.concatenate([wl.reshape(3, -1), wl_mirrored.reshape(3, -1)], axis=1).ravel()
         phi = np.asarray(result.potential)[np.asarray(self.body.hull_mask)]
-        return vel, phi, wl
+        return vel, phi, (self.waterline_potential @ sigma)[self.waterline_index]
 
 
 def _simpson_points(starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
@@ -178,54 +160,41 @@ def _simpson_points(starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
     return points
 
 
-def _reflection(mesh, full, mask: np.ndarray) -> np.ndarray | None:
-    """Diagonal of the reflection of a ``ReflectionSymmetricMesh`` whose merged faces ``full`` are its
-    first half then the mirror image face by face (hull ``mask`` alike in both), else None."""
-    from capytaine.meshes.symmetric_meshes import ReflectionSymmetricMesh
-
-    if not isinstance(mesh, ReflectionSymmetricMesh) or mesh.plane not in ("xOz", "yOz"):
-        return None
-    r = np.array([1.0, -1.0, 1.0]) if mesh.plane == "xOz" else np.array([-1.0, 1.0, 1.0])
-    half = full.nb_faces // 2
-    c = full.faces_centers
-    if (2 * half != full.nb_faces or not np.array_equal(mask[:half], mask[half:])
-            or not np.allclose(c[half:], c[:half] * r, rtol=0.0, atol=1e-9 * np.abs(c).max())):
-        return None
-    return r
-
-
 def flow_operators(solver, result) -> FlowOperators:
     """Build the :class:`FlowOperators` of ``result``'s body at its frequency and water depth with
     ``solver``'s engine (Capytaine's ``build_fullK_matrix`` and ``build_S_matrix``): the Green
-    function's gradient with rows on the hull panels only (the lid's rows are never used), and on
-    the first half only for a symmetric mesh, and its potential at the distinct Simpson points of
-    the waterline edges of those panels; columns on the hull and the lid, where the sources live.
-    ``result`` is any diffraction or radiation result of that body and frequency."""
+    function's gradient with rows on the hull panels only (the lid's rows are never used) and its
+    potential at the distinct Simpson points of the waterline edges; columns on the hull and the
+    lid, where the sources live. ``result`` is any diffraction or radiation result of that body and
+    frequency.
+
+    (A y = 0 symmetric body could have rows on its first half only, grad G(R p, q) = R grad G(p, R q)
+    with R the reflection, half the rows; but Capytaine's mirrored half of the FLNG is not the
+    exact mirror image of the first: a warped quadrangle, its vertices reversed for the mirror image,
+    is split on its other diagonal (54 of the 812 panels per half at standard fidelity, centres
+    moved by up to 0.14 m), and the drift changed by up to 0.1 % of |F| instead of round-off.)"""
     body = result.problem.body
     full = _plain_mesh(body.mesh_including_lid)
     mask = np.asarray(body.hull_mask)
-    reflection = _reflection(body.mesh_including_lid, full, mask)
-    part = mask if reflection is None else mask[:mask.size // 2]
-    order = np.concatenate([np.flatnonzero(part), np.flatnonzero(~part)])
-    columns = order if reflection is None else np.concatenate([order, order + part.size])
+    columns = np.concatenate([np.flatnonzero(mask), np.flatnonzero(~mask)])
     sources = full if np.array_equal(columns, np.arange(full.nb_faces)) else full.extract_faces(columns)
-    rows = sources.extract_faces(np.arange(np.count_nonzero(part)))
+    rows = sources.extract_faces(np.arange(np.count_nonzero(mask)))
     s, e, nw = waterline_edges(rows)
+    points = _simpson_points(s, e)
     # an edge's start is its neighbour's end: evaluate each distinct point once
-    distinct, index = np.unique(_simpson_points(s, e), axis=0, return_inverse=True)
+    distinct, index = np.unique(points, axis=0, return_inverse=True)
     gf = dict(free_surface=result.free_surface, water_depth=result.water_depth,
               wavenumber=result.encounter_wavenumber)
-    gradient = solver.engine.build_fullK_matrix(rows, sources, **gf)
+    # C order: Capytaine fills a Fortran-ordered (3, n, m) array, whose components are strided
+    # views that numpy multiplies 12x slower (measured at standard, 1,624 x 2,608)
+    gradient = np.ascontiguousarray(solver.engine.build_fullK_matrix(rows, sources, **gf))
     # np.array: above 500 points Capytaine returns a LazyMatrix that rebuilds its rows on every product
     S_wl = np.array(solver.engine.build_S_matrix(distinct, sources, **gf))
-    if reflection is not None:
-        s, e, nw = np.concatenate([s, s * reflection]), np.concatenate([e, e * reflection]), \
-            np.concatenate([nw, nw * reflection[:2]])
     return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
                          water_depth=float(result.water_depth), free_surface=float(result.free_surface),
-                         columns=columns, reflection=reflection, gradient=gradient, waterline_starts=s,
-                         waterline_ends=e, waterline_normals=nw, waterline_points=_simpson_points(s, e),
-                         waterline_potential=S_wl, waterline_index=index.ravel())
+                         columns=columns, gradient=gradient, waterline_starts=s, waterline_ends=e,
+                         waterline_normals=nw, waterline_points=points, waterline_potential=S_wl,
+                         waterline_index=index.ravel())
 
 
 def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion: dict[str, complex] | None = None,
