@@ -53,6 +53,7 @@ def full_mesh_operators(solver, result) -> FlowOperators:
     gf = dict(free_surface=result.free_surface, water_depth=result.water_depth,
               wavenumber=result.encounter_wavenumber)
     gradient = solver.engine.build_fullK_matrix(full, full, **gf)[:, np.asarray(body.hull_mask)]
+    gradient = gradient.reshape((3 * gradient.shape[1], gradient.shape[2]), order="F")  # FlowOperators' layout
     S_wl = np.array(solver.engine.build_S_matrix(points, full, **gf))
     return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
                          water_depth=float(result.water_depth), free_surface=float(result.free_surface),

@@ -79,7 +79,7 @@ def test_hull_rows_equal_the_full_build_masked(barge_results):
     gf = dict(free_surface=0.0, water_depth=ENV.depth, wavenumber=at_first[0].encounter_wavenumber)
     grad_full = solver.engine.build_fullK_matrix(full, full, **gf)
     S_full = solver.engine.build_S_matrix(ops.waterline_points, full, **gf)
-    assert ops.gradient.shape == (3, mask.sum(), full.nb_faces)  # rows on the hull panels only
+    assert ops.gradient.shape == (3 * mask.sum(), full.nb_faces)  # rows on the hull panels only
     for r in at_first:  # 6 radiation results and 2 diffraction results
         vel, phi, phi_wl = ops.flow(r)
         ref = np.stack([grad_full[k] @ r.sources for k in range(3)], axis=-1)[mask]

@@ -107,8 +107,9 @@ class FlowOperators:
             by each column: the hull faces first (Capytaine adds the self-influence term on the
             leading diagonal; a symmetric body's joined mesh interleaves halves of hull and lid),
             then the lid's.
-        gradient: (3, n_hull, n_sources) gradient of the Green function's source integrals at the
-            hull panel centres [1/m], rows in the order of ``body.mesh``'s faces.
+        gradient: (3 n_hull, n_sources) gradient of the Green function's source integrals at the
+            hull panel centres [1/m]: row 3 i + k its component k at panel i, panels in the order
+            of ``body.mesh``'s faces.
         waterline_starts, waterline_ends: (n_edges, 3) end points of the hull's waterline edges [m].
         waterline_normals: (n_edges, 2) unit horizontal normals of those edges, out of the body.
         waterline_points: (3 n_edges, 3) Simpson points: all starts, all midpoints, all ends [m].
@@ -148,7 +149,7 @@ class FlowOperators:
                                           f"(omega {result.omega!r} rad/s); build them with "
                                           "flow_operators(solver, result)")
         sigma = np.asarray(result.sources)[self.columns]
-        vel = np.stack([self.gradient[k] @ sigma for k in range(3)], axis=-1)
+        vel = (self.gradient @ sigma).reshape(-1, 3)
         phi = np.asarray(result.potential)[np.asarray(self.body.hull_mask)]
         return vel, phi, (self.waterline_potential @ sigma)[self.waterline_index]
 
@@ -185,9 +186,11 @@ def flow_operators(solver, result) -> FlowOperators:
     distinct, index = np.unique(points, axis=0, return_inverse=True)
     gf = dict(free_surface=result.free_surface, water_depth=result.water_depth,
               wavenumber=result.encounter_wavenumber)
-    # C order: Capytaine fills a Fortran-ordered (3, n, m) array, whose components are strided
-    # views that numpy multiplies 12x slower (measured at standard, 1,624 x 2,608)
-    gradient = np.ascontiguousarray(solver.engine.build_fullK_matrix(rows, sources, **gf))
+    # Capytaine fills a Fortran-ordered (3, n, m) array: as a (3 n, m) matrix it is the same memory,
+    # one product per flow (each component of the 3-D array is a strided view, which numpy
+    # multiplies 12x slower: measured at standard, 1,624 x 2,608)
+    gradient = solver.engine.build_fullK_matrix(rows, sources, **gf)
+    gradient = gradient.reshape((3 * gradient.shape[1], gradient.shape[2]), order="F")
     # np.array: above 500 points Capytaine returns a LazyMatrix that rebuilds its rows on every product
     S_wl = np.array(solver.engine.build_S_matrix(distinct, sources, **gf))
     return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
