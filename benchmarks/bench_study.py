@@ -73,6 +73,7 @@ except ImportError:  # run as a script: python benchmarks/bench_study.py
     from benchmarks import header, quiet_capytaine
 
 from offload.bem.bodies import BEMBody, capytaine_system
+from offload.geometry.hulls import exact_full_mesh
 from offload.bem.solve import bem_solver, frequency_problems
 from offload.case import load_case
 from offload.interaction import transfer_study
@@ -250,41 +251,15 @@ def naive_exterior(bodies: list[BEMBody], env, omega, headings, method: str) -> 
                             influenced_dof=ds["influenced_dof"].values.astype(str))
 
 
-def mirrored_full_mesh(mesh) -> cpt.Mesh:
-    """The plain Capytaine ``Mesh`` of a y = 0 ``ReflectionSymmetricMesh``: its half and the half's
-    exact mirror image (the same panels, no symmetry to exploit).
-
-    Not ``mesh.merged()``: Capytaine 3.0 mirrors each face as ``face[::-1]``, which starts the
-    mirrored quadrilateral at its last vertex, and it computes a quadrilateral's centre and area
-    from the two triangles split along the diagonal face[0]-face[2] and its radius from face[0]: a
-    warped quadrilateral (the coarse hulls' bow and stern panels) then gets another centre than the
-    mirror of its own, i.e. ``merged()`` is another discretisation (on the coarse tandem pair: 3-6 %
-    in the exterior coefficients, benchmarks/README.md). Here each mirrored face keeps its first
-    vertex and is reversed: (a, b, c, d) -> (a, d, c, b), triangles stored as (a, b, c, c) ->
-    (a, c, b, b), so every panel's centre, area, normal and radius is the exact mirror of its
-    half's. The symmetric solve is not reproduced to round-off even so: Capytaine's symmetric
-    engine evaluates the influence between the halves at the collocation points of its
-    ``face[::-1]`` other half, so on warped panels symmetric and full solves differ by a
-    discretisation amount (printed by the benchmark)."""
-    if getattr(mesh, "plane", None) != "xOz":
-        raise ValueError(f"a mesh symmetric about y = 0 (ReflectionSymmetricMesh, xOz) is needed, got {type(mesh).__name__}")
-    half = mesh.half
-    faces = np.asarray(half.faces)
-    triangle = faces[:, 2] == faces[:, 3]
-    mirrored = np.where(triangle[:, None], faces[:, [0, 2, 1, 1]], faces[:, [0, 3, 2, 1]]) + len(half.vertices)
-    return cpt.Mesh(vertices=np.vstack([half.vertices, half.vertices * [1.0, -1.0, 1.0]]),
-                    faces=np.vstack([faces, mirrored]), name=f"full_{mesh.name}")
-
-
 def study_bodies(case, symmetric: bool) -> list[BEMBody]:
     """The study's hulls with their waterplane lids, as our study meshes them (y = 0
     ReflectionSymmetricMesh hulls and lids, ``symmetric``) or as plain Capytaine meshes of the same
-    panels (:func:`mirrored_full_mesh`: what a user who meshes the whole hull solves)."""
+    panels (:func:`offload.geometry.hulls.exact_full_mesh`: what a user who meshes the whole hull solves)."""
     arr = case.arrangements[case.transfer[STUDY].arrangement]
     bodies = []
     for v, position in arr.positions.items():
         hull = vessel_model(case, v).hull
-        wetted, lid = (hull.wetted, hull.lid) if symmetric else (mirrored_full_mesh(hull.wetted), mirrored_full_mesh(hull.lid))
+        wetted, lid = (hull.wetted, hull.lid) if symmetric else (exact_full_mesh(hull.wetted), exact_full_mesh(hull.lid))
         bodies.append(BEMBody(v, wetted, position, lid_mesh=lid))
     return bodies
 
@@ -424,7 +399,7 @@ def bench_study(quick: bool = False) -> dict:
                                              naive_bem, naive_fe, exterior_difference(motions, ext))
     d_sym, _ = _rel_diff(rel[True], rel[False])
     print(f"the two naive baselines' relative-motion RAOs differ by {d_sym:.1e} (the same panels solved with and "
-          f"without Capytaine's symmetries; not round-off on the coarse hulls' warped panels, see mirrored_full_mesh)")
+          f"without Capytaine's symmetries: round-off, the hulls' panels being flat)")
     naive = results[False]
     return dict(ratio=naive["ratio"], ratio_extrapolated=naive["ratio_extrapolated"], diff=naive["diff"],
                 diff_fe=naive["diff_fe"], careful=results[True], baselines_diff=d_sym, convergence=conv)
@@ -444,7 +419,7 @@ def _print_baseline(label: str, symmetric: bool, t: dict, wall_naive: float, n_f
     d_fe, _ = _rel_diff(ours, naive_fe)
     mesh = "quarter" if symmetric else "full"
     print(f"--- {label}")
-    print(f"   exterior {'y = 0 symmetric' if symmetric else 'full plain Mesh (mirrored_full_mesh)'}, {t['exterior_panels']} hull + lid "
+    print(f"   exterior {'y = 0 symmetric' if symmetric else 'full plain Mesh (exact_full_mesh)'}, {t['exterior_panels']} hull + lid "
           f"panels; its coefficients against ours (last filling's solve), max |naive - ours| / max |ours|: "
           f"{', '.join(f'{k} {v:.1e}' for k, v in d_ext.items())}")
     print(f"   tank BEM at {TANK_PANEL} m, {mesh} mesh: max relative difference of the relative-motion RAOs, "

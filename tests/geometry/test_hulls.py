@@ -16,11 +16,12 @@ from offload.geometry.hulls import (
     LNGCHullParameters,
     box_hull,
     build_hull,
+    exact_full_mesh,
     flng_hull,
     lngc_hull,
     mooring_bay_clearance,
 )
-from offload.geometry.mesh_quality import as_arrays, check_mesh, surface_integrals
+from offload.geometry.mesh_quality import as_arrays, check_mesh, surface_integrals, warp
 
 # Table 1.2 of the thesis (SPEC S1): length, breadth, draft, depth [m], displacement [m3]
 TABLE_1_2 = {
@@ -70,8 +71,13 @@ def test_panel_counts_grow_with_fidelity_and_hit_targets(hulls):
     for kind in BUILDERS:
         counts = [hulls[(kind, f)].particulars.wetted_panels for f in FIDELITY_LEVELS]
         assert counts == sorted(counts) and len(set(counts)) == 3, (kind, counts)
-    lngc = {f: hulls[("lngc", f)].particulars.wetted_panels for f in FIDELITY_LEVELS}
-    flng = {f: hulls[("flng", f)].particulars.wetted_panels for f in FIDELITY_LEVELS}
+
+    def cells(kind, f):  # grid cells: the warped ones count once although split in two triangles
+        p = hulls[(kind, f)].particulars
+        return p.wetted_panels - p.split_cells
+
+    lngc = {f: cells("lngc", f) for f in FIDELITY_LEVELS}
+    flng = {f: cells("flng", f) for f in FIDELITY_LEVELS}
     # ranges of the brief: coarse 300-600 (full LNGC), standard 1,500-2,500, thesis close to the
     # thesis's 1,716 / 3,376 (10 %: the count comes from a panel size, not prescribed exactly)
     assert 300 <= lngc["coarse"] <= 600
@@ -269,3 +275,25 @@ def test_hull_parameters_from_a_case_table():
     with pytest.raises(InputError) as info:
         hull_parameters("tanker", {})
     assert info.value.field == "kind"
+
+
+def test_symmetric_and_full_mesh_solves_agree_on_a_split_hull():
+    """The coarse LNGC's V-shaped ends are warped by the end map (up to 0.32 of a panel's size): with
+    those cells split, Capytaine's y = 0 symmetric solve and its solve of the merged mesh (mirrored
+    by face reversal, i.e. along the other diagonal) are one discretisation: 1e-10, round-off of
+    the two solves (it was 5e-3 of the excitation with warped quads, docs/geometry.md), with the
+    solver the exterior sweeps use. Capytaine's merged mesh is not this exact mirror: it reverses
+    each face, which moves the vertex that a panel's radius is measured from."""
+    from offload.bem.solve import bem_solver
+    hm = lngc_hull("coarse")
+    assert hm.particulars.split_cells > 0
+    assert np.all(warp(*as_arrays(hm.wetted)) <= 1e-6)
+    env = dict(water_depth=100.0, omega=1.0)
+    out = []
+    for mesh, lid in ((hm.wetted, hm.lid), (exact_full_mesh(hm.wetted), exact_full_mesh(hm.lid))):
+        body = cpt.FloatingBody(mesh=mesh, lid_mesh=lid, dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)))
+        solver = bem_solver()
+        res = [solver.solve(cpt.RadiationProblem(body=body, radiating_dof="Heave", **env)),
+               solver.solve(cpt.DiffractionProblem(body=body, wave_direction=np.pi / 4, **env))]
+        out.append(np.array([list(res[0].added_masses.values()), list(res[1].forces.values())]))
+    assert np.max(np.abs(out[0] - out[1])) <= 1e-10 * np.max(np.abs(out[1]), axis=1, keepdims=True).max()

@@ -157,3 +157,23 @@ def test_panel_size_vs_shortest_wave(box):
     with pytest.raises(InputError) as info:
         check_panel_size(box.wetted, [0.0, 1.0], 100.0)
     assert info.value.field == "omega"
+
+
+def test_split_non_planar_gives_flat_triangles_of_the_same_surface():
+    # a saddle quad (one corner lifted by 0.3 m on a 1 m square) next to a flat one
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0.3], [0, 1, 0], [2, 0, 0], [2, 1, 0]], float)
+    f = np.array([[0, 1, 2, 3], [1, 4, 5, 2]])
+    f[1] = [1, 4, 5, 5]  # a triangle stays as it is
+    from offload.geometry.mesh_quality import split_non_planar, warp
+    assert warp(v, f)[0] > 0.2 and warp(v, f)[1] == 0.0
+    v2, f2 = split_non_planar(v, f)
+    assert len(f2) == 3 and np.all(warp(v2, f2) == 0.0)
+    # the two triangles are one of the quad's diagonal splits: same corners, same orientation
+    # (normals on the quad's side), area of that split
+    tri = v2[f2[1:, :3]]
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    assert np.all(n[:, 2] > 0)
+    assert set(f2[1:, :3].ravel()) == {0, 1, 2, 3}
+    split_area = 0.5 * np.linalg.norm(n, axis=1).sum()
+    assert surface_integrals(v2, f2[1:]).area == pytest.approx(split_area, rel=1e-14)
+

@@ -13,6 +13,7 @@ import capytaine as cpt
 import numpy as np
 
 from offload.errors import InputError
+from offload.geometry.hulls import exact_full_mesh
 
 
 @dataclass(frozen=True)
@@ -22,7 +23,8 @@ class BEMBody:
     Attributes:
         name: body name; multi-body dof names become ``"{name}__Surge"`` etc. (Capytaine).
         mesh: wetted hull mesh (below z = 0, no lid) in the body axes; a Capytaine ``Mesh`` or
-            ``ReflectionSymmetricMesh`` (y = 0 symmetry is kept if ``position[1] == 0``).
+            ``ReflectionSymmetricMesh`` (y = 0 symmetry is kept if ``position[1] == 0``, else the exact
+            full mesh is solved, :func:`~offload.geometry.hulls.exact_full_mesh`).
         position: (x, y, z) of the body's reference point in the global frame [m]. Body axes are
             parallel to the global axes (no yaw offset).
         lid: remove irregular frequencies with a lid on the interior waterplane.
@@ -51,14 +53,17 @@ def _lid_for(mesh, panel_size: float | None):
 
 def capytaine_body(body: BEMBody) -> cpt.FloatingBody:
     """Build the Capytaine FloatingBody of ``body`` in the global frame, with rigid-body dofs."""
-    mesh = body.mesh
+    mesh, lid_mesh = body.mesh, body.lid_mesh
     shift = np.asarray(body.position, dtype=float)
+    if shift[1] != 0.0:  # off the centreline: the y = 0 symmetry is lost, solve the exact full mesh
+        mesh = exact_full_mesh(mesh)
+        lid_mesh = None if lid_mesh is None else exact_full_mesh(lid_mesh)
     if np.any(shift != 0.0):
         mesh = mesh.translated(shift)
     if not body.lid:
         lid = None
-    elif body.lid_mesh is not None:
-        lid = body.lid_mesh.translated(shift) if np.any(shift != 0.0) else body.lid_mesh
+    elif lid_mesh is not None:
+        lid = lid_mesh.translated(shift) if np.any(shift != 0.0) else lid_mesh
     else:
         lid = _lid_for(mesh, body.lid_panel_size)
     return cpt.FloatingBody(

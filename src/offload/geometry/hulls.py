@@ -30,7 +30,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from offload.errors import InputError, require_range
-from offload.geometry.mesh_quality import merge_vertices, surface_integrals
+from offload.geometry.mesh_quality import merge_vertices, split_non_planar, surface_integrals
 
 #: Fidelity levels and the wetted-panel counts (full hull, both halves) they aim at. "thesis" is the
 #: thesis's discretisation (SPEC S1: 1,716 FLNG, 3,376 LNGC hull panels); the box uses the LNGC's.
@@ -215,7 +215,10 @@ class HullParticulars:
     (for the FLNG including the Mooring Bay wings). ``center_of_buoyancy`` and ``center_of_flotation``
     are in vessel axes; ``keel_to_buoyancy`` (KB) = z_B + draft. ``fullness``: the tuned shape
     exponent of the ends (None for the box). Panel counts: ``wetted_panels`` for the full hull (both
-    halves), ``wetted_panels_half`` for the stored half, ``closed_panels`` for the full closed hull.
+    halves), ``wetted_panels_half`` for the stored half, ``closed_panels`` for the full closed hull;
+    ``split_cells``: wetted grid cells (full hull) warped out of plane by the end map and split into
+    two flat triangles, so that ``wetted_panels - split_cells`` is the number of grid cells, which the
+    fidelity levels target.
     """
 
     displacement: float
@@ -234,6 +237,7 @@ class HullParticulars:
     wetted_panels_half: int
     closed_panels: int
     fullness: float | None
+    split_cells: int = 0
 
     def as_dict(self) -> dict:
         """Plain-Python dict (JSON-serialisable)."""
@@ -252,8 +256,9 @@ class HullMesh:
     ``lid``: the waterplane z = 0 inside the waterline, panelled on the same grid so that it meets
     the waterline exactly, normals down; pass it as ``lid_mesh`` for irregular-frequency removal
     (it covers the whole waterplane, unlike ``Mesh.generate_lid``, which leaves out a margin about
-    one lid panel wide along the waterline). Plus the :class:`HullParticulars`, the parameters it was
-    built from and the target panel size [m].
+    one lid panel wide along the waterline). Every panel is flat: grid cells that the end map warps
+    are split into two triangles (:func:`~offload.geometry.mesh_quality.split_non_planar`). Plus the
+    :class:`HullParticulars`, the parameters it was built from and the target panel size [m].
     """
 
     name: str
@@ -403,6 +408,24 @@ def _mirror(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.nda
     tri = faces[:, 2] == faces[:, 3]
     mf = np.where(tri[:, None], faces[:, [0, 2, 1, 1]], faces[:, [0, 3, 2, 1]])
     return merge_vertices(np.concatenate([vertices, mv]), np.concatenate([faces, mf + len(vertices)]), tol=1e-9)
+
+
+def exact_full_mesh(mesh) -> cpt.Mesh:
+    """The plain Capytaine ``Mesh`` of a y = 0 ``ReflectionSymmetricMesh``: its half and the half's
+    exact mirror image, each mirrored face reversed about its first vertex (:func:`_mirror`).
+
+    Not ``mesh.merged()``: Capytaine 3.0 mirrors a face as ``face[::-1]``, which starts it at its last
+    vertex, and measures a panel's radius (its switch between exact and one-point integration of
+    the Green function) from face[0], and a warped quad's centre from the face[0]-face[2] split: the
+    merged mesh is then not the discretisation the symmetric solve uses (1e-4-1e-3 of the coarse
+    LNGC's coefficients with flat panels, docs/geometry.md). With flat panels this mesh solves to
+    round-off as the symmetric one does (tests/geometry/test_mesh_quality.py). A mesh without the
+    y = 0 symmetry is returned as it is."""
+    if getattr(mesh, "plane", None) != "xOz":
+        return mesh
+    half = mesh.half
+    vertices, faces = _mirror(np.asarray(half.vertices, float), np.asarray(half.faces, np.int64))
+    return _to_capytaine(vertices, faces, f"full_{mesh.name}")
 
 
 # --------------------------------------------------------------------------------------------------
@@ -660,8 +683,7 @@ def build_hull(params: BoxHullParameters | LNGCHullParameters | FLNGHullParamete
     pts, faces, lid_faces = shape.grid(h)
 
     def half_volume(fullness):
-        v, f = _finish(pts, faces, shape.mapping(fullness))
-        wv, wf = _wetted(v, f)
+        wv, wf = _wetted(*split_non_planar(*_finish(pts, faces, shape.mapping(fullness))))
         return 2.0 * surface_integrals(wv, wf).volume
 
     fullness = None
@@ -677,7 +699,9 @@ def build_hull(params: BoxHullParameters | LNGCHullParameters | FLNGHullParamete
         if abs(half_volume(fullness) / target - 1.0) > _VOLUME_RTOL:
             raise InputError("displacement", "fullness root find did not converge")
 
-    v_half, f_half = _finish(pts, faces, shape.mapping(fullness))
+    v_cells, f_cells = _finish(pts, faces, shape.mapping(fullness))
+    # flat panels only: Capytaine's mirror of a warped quad is another discretisation of it
+    v_half, f_half = split_non_planar(v_cells, f_cells)
     wv, wf = _wetted(v_half, f_half)
     full_v, full_f = _mirror(v_half, f_half)
     wet_full_v, wet_full_f = _mirror(wv, wf)
@@ -710,6 +734,7 @@ def build_hull(params: BoxHullParameters | LNGCHullParameters | FLNGHullParamete
         wetted_panels_half=len(wf),
         closed_panels=len(full_f),
         fullness=None if fullness is None else float(fullness),
+        split_cells=2 * (len(wf) - len(_wetted(v_cells, f_cells)[1])),
     )
     return HullMesh(name=name, wetted=wetted, closed=closed, lid=lid, particulars=part, parameters=params,
                     panel_size=h)

@@ -67,6 +67,41 @@ def merge_vertices(vertices: np.ndarray, faces: np.ndarray, tol: float = 1e-8) -
     return new_vertices[used], remap[new_faces]
 
 
+def warp(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Non-planarity of every face [-]: the distance of its fourth vertex from the plane of the first
+    three, relative to the square root of its area; 0 for a triangle (last vertex repeated)."""
+    q = np.asarray(vertices, float)[np.asarray(faces, np.int64)]
+    n = np.cross(q[:, 1] - q[:, 0], q[:, 2] - q[:, 0])
+    area = 0.5 * (np.linalg.norm(n, axis=1) + np.linalg.norm(np.cross(q[:, 2] - q[:, 0], q[:, 3] - q[:, 0]), axis=1))
+    dev = np.abs(np.einsum("ij,ij->i", q[:, 3] - q[:, 0], n)) / np.maximum(np.linalg.norm(n, axis=1), 1e-300)
+    return np.where(faces[:, 2] == faces[:, 3], 0.0, dev / np.sqrt(np.maximum(area, 1e-300)))
+
+
+#: Warp (:func:`warp`) above which :func:`split_non_planar` splits a quad: far above round-off, far
+#: below the warps that change results (coarse LNGC ends: up to 0.32, docs/geometry.md).
+PLANAR_TOLERANCE = 1e-6
+
+
+def split_non_planar(vertices: np.ndarray, faces: np.ndarray,
+                     tol: float = PLANAR_TOLERANCE) -> tuple[np.ndarray, np.ndarray]:
+    """Split every quad warped by more than ``tol`` (:func:`warp`) into two flat triangles along its
+    shorter diagonal, keeping the orientation; triangles are stored with their last vertex repeated.
+
+    Why: a solver that takes a warped quad's centre and area from one diagonal split (Capytaine 3.0:
+    face[0]-face[2]) and mirrors a symmetric mesh's half by reversing each face (which swaps the
+    diagonal) solves the half and its mirror image as two different discretisations; flat panels
+    make the symmetric and the full-mesh solve of one mesh equal to round-off (docs/geometry.md).
+    """
+    faces = np.asarray(faces, np.int64)
+    bent = warp(vertices, faces) > tol
+    f = faces[bent]
+    q = np.asarray(vertices, float)[f]
+    short02 = np.linalg.norm(q[:, 2] - q[:, 0], axis=1) <= np.linalg.norm(q[:, 3] - q[:, 1], axis=1)
+    first = np.where(short02[:, None], f[:, [0, 1, 2, 2]], f[:, [0, 1, 3, 3]])
+    second = np.where(short02[:, None], f[:, [0, 2, 3, 3]], f[:, [1, 2, 3, 3]])
+    return vertices, np.concatenate([faces[~bent], first, second])
+
+
 def _triangles(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Corner coordinates of the two triangles (0,1,2) and (0,2,3) of every face (the second is
     degenerate, of zero area, for a triangle stored with its last vertex repeated)."""
