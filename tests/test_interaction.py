@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import xarray as xr
 
 from offload.conventions import DOFS
@@ -28,3 +29,40 @@ def test_gap_elevation_superposes_the_radiated_waves_of_each_motion():
     motions = s[0].transpose(1, 2, 0, 3).reshape(2, 1, 12)  # omega, heading, body-major dofs
     expected = inc + dif + np.einsum("wbj,wjp->wbp", motions, rad)
     assert np.allclose(eta[0], expected)
+
+
+def _three_arrangements():
+    """The small test case with the tandem pair also 30 m further apart and side by side (a gap
+    line: the damping-lid solver), three transfer studies sharing two hulls."""
+    import dataclasses
+
+    from offload.case import load_case
+    from offload.case.studies import Arrangement
+
+    case = load_case("tests/data/cases/small.toml")
+    tandem = case.transfer["tandem"]
+    arrangements = dict(case.arrangements)
+    arrangements["far"] = Arrangement("far", {"terminal": (0.0, 0.0, 0.0), "carrier": (-90.0, 0.0, 0.0)})
+    arrangements["side"] = Arrangement("side", {"terminal": (0.0, 0.0, 0.0), "carrier": (0.0, -20.0, 0.0)})
+    transfer = dict(case.transfer)
+    transfer["far"] = dataclasses.replace(tandem, name="far", arrangement="far")
+    transfer["side"] = dataclasses.replace(tandem, name="side", arrangement="side", gap_lid_epsilon=0.02,
+                                           gap_points=np.array([[-10.0, -10.0], [0.0, -10.0], [10.0, -10.0]]))
+    return dataclasses.replace(case, arrangements=arrangements, transfer=transfer)
+
+
+@pytest.mark.slow
+def test_prefetch_shares_hull_blocks_and_changes_no_result(tmp_path):
+    """Solving the three arrangements frequency by frequency with shared hull blocks fills the
+    caches with what each study computes alone: its coupled RAOs are bit for bit the same. Each
+    hull's self block is computed once per frequency and reused by the two other arrangements."""
+    from offload.interaction import prefetch_transfer_exteriors, transfer_study
+
+    case = _three_arrangements()
+    alone = {n: transfer_study(case, n, progress=False, cache_dir=tmp_path / "alone") for n in case.transfer}
+    blocks = prefetch_transfer_exteriors(case, list(case.transfer), cache_dir=tmp_path / "shared", progress=False)
+    n_freq = len(case.omega)
+    assert (blocks.computed, blocks.reused) == (2 * n_freq, 4 * n_freq)
+    for n in case.transfer:
+        shared = transfer_study(case, n, progress=False, cache_dir=tmp_path / "shared")
+        assert np.array_equal(shared[0]["rao"].values, alone[n][0]["rao"].values), n

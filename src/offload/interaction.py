@@ -10,14 +10,18 @@ from __future__ import annotations
 
 import logging
 from concurrent.futures import Executor
+from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
 
 from offload.bem.bodies import BEMBody
-from offload.bem.damping_lid import solve_exterior_with_damping_lid
+from offload.bem.damping_lid import damping_lid_sweep, solve_exterior_with_damping_lid
 from offload.bem.frequency_grid import solve_exterior_choosing_grid
 from offload.bem.gap import gap_lid_mesh
+from offload.bem.hull_blocks import HullBlocks
+from offload.bem.solve import exterior_sweep
+from offload.bem.sweep import Sweep, fill_caches_by_frequency
 from offload.case.model import BEMLevers, Case
 from offload.errors import InputError
 from offload.motions.multi_body import coupled_raos
@@ -41,6 +45,80 @@ def gap_elevation(exterior: xr.Dataset, rao: xr.DataArray) -> xr.DataArray:
     return total
 
 
+@dataclass(frozen=True)
+class _Exterior:
+    """What the exterior solve of one transfer study needs: its bodies and, for a study with a gap
+    line, the gap's damping-lid mesh."""
+
+    bodies: list
+    lid: object | None
+
+
+def _exterior_setup(case: Case, name: str, models: dict) -> _Exterior:
+    study = case.transfer[name]
+    arr = case.arrangements[study.arrangement]
+    bodies = [BEMBody(v, models[v].hull.wetted, arr.positions[v], lid_mesh=models[v].hull.lid) for v in arr.positions]
+    lid = None
+    if study.gap_points is not None:
+        lid = gap_lid_mesh(bodies[0], bodies[1], x_range=study.gap_lid_x_range,
+                           panel_length=min(models[v].hull.panel_size for v in arr.positions))
+    return _Exterior(bodies, lid)
+
+
+def _solve_transfer_exterior(case: Case, name: str, setup: _Exterior, w, b, *, progress: bool, cache_dir,
+                             executor: Executor | None) -> xr.Dataset:
+    study = case.transfer[name]
+    # the direct (potential) formulation: the indirect one is inaccurate on the flank of a gap
+    # resonance (WAMIT test 19: A33 at 7 s off by 73 % indirect, 0.8 % direct; docs/validation-test19.md)
+    if setup.lid is None:
+        return solve_exterior_choosing_grid(setup.bodies, case.environment, w, b, progress=progress,
+                                            cache_dir=cache_dir, method="direct",
+                                            description=f"BEM {study.arrangement}",
+                                            deep_water_kh=case.levers.deep_water_kh,
+                                            interpolation_tolerance=case.levers.interpolation_tolerance,
+                                            executor=executor)
+    # the gap's free surface panelled: elevations by the direct method, optional damping lid
+    if case.levers != BEMLevers():  # its own per-frequency solver: every frequency at the true depth
+        LOG.warning("transfer.%s: the BEM levers ([frequencies] deep_water_kh, interpolation_tolerance) do "
+                    "not apply to a study with a gap line; every frequency is solved at %g m", name,
+                    case.environment.depth)
+    return solve_exterior_with_damping_lid(setup.bodies, case.environment, w, b, setup.lid, study.gap_lid_epsilon,
+                                           relative=True, field_points=study.gap_points, cache_dir=cache_dir,
+                                           use_cache=True, progress=progress, executor=executor)
+
+
+def _exterior_sweep(case: Case, name: str, setup: _Exterior, blocks: HullBlocks, cache_dir) -> Sweep:
+    """The sweep :func:`_solve_transfer_exterior` runs at every frequency (same cache key)."""
+    study = case.transfer[name]
+    if setup.lid is None:
+        return exterior_sweep(setup.bodies, case.environment, case.wave_direction, cache_dir=cache_dir,
+                              method="direct", deep_water_kh=case.levers.deep_water_kh, blocks=blocks)
+    return damping_lid_sweep(setup.bodies, case.environment, case.wave_direction, setup.lid, study.gap_lid_epsilon,
+                             relative=True, field_points=study.gap_points, cache_dir=cache_dir, blocks=blocks)
+
+
+def prefetch_transfer_exteriors(case: Case, names, *, cache_dir=None, progress: bool = True) -> HullBlocks | None:
+    """Solve the exterior problems of the transfer studies ``names`` frequency by frequency into the
+    per-frequency cache, sharing each hull's Green-function blocks with itself between the studies'
+    arrangements (:mod:`offload.bem.hull_blocks`): :func:`transfer_study` then reads them from the
+    cache. The results are those of solving each study alone. Nothing is done with fewer than two
+    arrangements, or for a case that interpolates over frequency (``[frequencies]
+    interpolation_tolerance`` chooses its own frequencies). Returns the block store (its counts of
+    blocks computed and reused), or None when nothing was done."""
+    if case.levers.interpolation_tolerance is not None:
+        return None
+    arrangements = {case.transfer[n].arrangement: n for n in dict.fromkeys(names)}  # one solve each
+    if len(arrangements) < 2:
+        return None
+    vessels = sorted({v for a in arrangements for v in case.arrangements[a].positions})
+    models = {v: vessel_model(case, v) for v in vessels}
+    blocks = HullBlocks()
+    sweeps = [_exterior_sweep(case, n, _exterior_setup(case, n, models), blocks, cache_dir)
+              for n in arrangements.values()]
+    fill_caches_by_frequency(sweeps, case.omega, progress=progress, description="BEM arrangements")
+    return blocks
+
+
 def transfer_study(case: Case, name: str, *, progress: bool = True, cache_dir=None,
                    omega=None, headings=None, executor: Executor | None = None) -> tuple[xr.Dataset, xr.Dataset]:
     """Coupled RAOs and relative motions of one transfer study of the case (``[transfer.NAME]``).
@@ -55,31 +133,13 @@ def transfer_study(case: Case, name: str, *, progress: bool = True, cache_dir=No
     if name not in case.transfer:
         raise InputError("transfer", f"unknown study {name!r}; the case has {sorted(case.transfer)}")
     study = case.transfer[name]
-    arr = case.arrangements[study.arrangement]
-    vessels = list(arr.positions)
+    vessels = list(case.arrangements[study.arrangement].positions)
     models = {v: vessel_model(case, v) for v in vessels}
     loaded = {v: [loaded_condition(case, models[v], c) for c in study.conditions[v]] for v in vessels}
-    bodies = [BEMBody(v, models[v].hull.wetted, arr.positions[v], lid_mesh=models[v].hull.lid) for v in vessels]
     w = case.omega if omega is None else np.asarray(omega, float)
     b = case.wave_direction if headings is None else np.asarray(headings, float)
-    # the direct (potential) formulation: the indirect one is inaccurate on the flank of a gap
-    # resonance (WAMIT test 19: A33 at 7 s off by 73 % indirect, 0.8 % direct; docs/validation-test19.md)
-    if study.gap_points is None:
-        ext = solve_exterior_choosing_grid(bodies, case.environment, w, b, progress=progress, cache_dir=cache_dir,
-                                           method="direct", description=f"BEM {study.arrangement}",
-                                           deep_water_kh=case.levers.deep_water_kh,
-                                           interpolation_tolerance=case.levers.interpolation_tolerance,
-                                           executor=executor)
-    else:  # the gap's free surface panelled: elevations by the direct method, optional damping lid
-        if case.levers != BEMLevers():  # its own per-frequency solver: every frequency at the true depth
-            LOG.warning("transfer.%s: the BEM levers ([frequencies] deep_water_kh, interpolation_tolerance) do "
-                        "not apply to a study with a gap line; every frequency is solved at %g m", name,
-                        case.environment.depth)
-        lid = gap_lid_mesh(bodies[0], bodies[1], x_range=study.gap_lid_x_range,
-                           panel_length=min(models[v].hull.panel_size for v in vessels))
-        ext = solve_exterior_with_damping_lid(bodies, case.environment, w, b, lid, study.gap_lid_epsilon,
-                                              relative=True, field_points=study.gap_points, cache_dir=cache_dir,
-                                              use_cache=True, progress=progress, executor=executor)
+    ext = _solve_transfer_exterior(case, name, _exterior_setup(case, name, models), w, b, progress=progress,
+                                   cache_dir=cache_dir, executor=executor)
     w = ext["omega"].values
     sweep_vessel, sweep = study.sweep
     if len(sweep) == 1:  # no sweep: label by the vessel that carries liquid, else the last (the carrier)

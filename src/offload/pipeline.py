@@ -273,12 +273,15 @@ def stage_sloshing_coupling(ctx: RunContext) -> dict:
 
 
 def stage_transfer(ctx: RunContext) -> dict:
-    from offload.interaction import transfer_study
+    from offload.interaction import prefetch_transfer_exteriors, transfer_study
     from offload.report.figures import (approach_figure, filling_surface, gap_figure, polar_figure,
                                         worst_case_polar)
 
     summary = {}
     done = {}
+    if ctx.executor is None:  # every arrangement's exterior, frequency by frequency: shared hull blocks
+        _quiet(prefetch_transfer_exteriors, ctx.case, list(ctx.case.transfer), cache_dir=ctx.cache,
+               progress=ctx.progress)
     for name in ctx.case.transfer:
         ctx.log(f"[transfer] {name}")
         both = {}

@@ -51,11 +51,21 @@ def _lid_for(mesh, panel_size: float | None):
     return lid
 
 
-def capytaine_body(body: BEMBody) -> cpt.FloatingBody:
-    """Build the Capytaine FloatingBody of ``body`` in the global frame, with rigid-body dofs."""
+def keeps_symmetry(bodies: list[BEMBody]) -> bool:
+    """Whether the system of ``bodies`` keeps the y = 0 symmetry: every hull (and given lid) a y = 0
+    ``ReflectionSymmetricMesh``, on the centreline."""
+    return all(getattr(b.mesh, "plane", None) == "xOz" and b.position[1] == 0.0
+               and (b.lid_mesh is None or getattr(b.lid_mesh, "plane", None) == "xOz") for b in bodies)
+
+
+def capytaine_body(body: BEMBody, full: bool | None = None) -> cpt.FloatingBody:
+    """Build the Capytaine FloatingBody of ``body`` in the global frame, with rigid-body dofs.
+
+    ``full``: solve the exact full mesh (:func:`~offload.geometry.hulls.exact_full_mesh`) instead of
+    the y = 0 symmetric one; default: when the body is off the centreline."""
     mesh, lid_mesh = body.mesh, body.lid_mesh
     shift = np.asarray(body.position, dtype=float)
-    if shift[1] != 0.0:  # off the centreline: the y = 0 symmetry is lost, solve the exact full mesh
+    if full or (full is None and shift[1] != 0.0):  # the y = 0 symmetry is lost
         mesh = exact_full_mesh(mesh)
         lid_mesh = None if lid_mesh is None else exact_full_mesh(lid_mesh)
     if np.any(shift != 0.0):
@@ -81,7 +91,10 @@ def capytaine_system(bodies: list[BEMBody]):
     names = [b.name for b in bodies]
     if len(set(names)) != len(names):
         raise InputError("bodies", f"body names must be unique, got {names}")
-    cbodies = [capytaine_body(b) for b in bodies]
+    # one hull off the centreline breaks the symmetry of all: each is solved on its exact full mesh,
+    # not on the mesh Capytaine's join would merge (another discretisation, docs/geometry.md)
+    full = not keeps_symmetry(bodies)
+    cbodies = [capytaine_body(b, full) for b in bodies]
     if len(cbodies) == 1:
         return cbodies[0]
     return cpt.Multibody(cbodies)

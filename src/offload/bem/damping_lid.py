@@ -45,9 +45,10 @@ from capytaine.bem.airy_waves import airy_waves_free_surface_elevation
 
 from offload.bem.bodies import BEMBody, mesh_fingerprint
 from offload.bem.cache import FrequencyCache, content_hash, default_cache_dir
+from offload.bem.hull_blocks import HullBlocks, HullSystem, assembles, hull_system, system_matrices
 from offload.bem.solve import check_frequencies, check_headings, exterior_key, frequency_problems
 from offload.bem.solve import green_function as project_green_function
-from offload.bem.sweep import FrequencyTask, solve_frequencies
+from offload.bem.sweep import FrequencyTask, Sweep, solve_frequencies
 from offload.environment import Environment
 from offload.errors import InputError, require_range
 
@@ -92,17 +93,22 @@ def _check_points(field_points) -> np.ndarray | None:
     return np.column_stack([p[:, 0], p[:, 1], np.zeros(len(p))])
 
 
-def _solve_frequency(gf, system, env: Environment, omega: float, headings: np.ndarray, lid: cpt.Mesh,
-                     kappa: complex, points: np.ndarray | None, keep_potentials: bool) -> xr.Dataset:
+def _solve_frequency(gf, system, hulls: HullSystem | None, blocks: HullBlocks | None, env: Environment, omega: float,
+                     headings: np.ndarray, lid: cpt.Mesh, kappa: complex, points: np.ndarray | None,
+                     keep_potentials: bool) -> xr.Dataset:
     """Assemble and solve the lid-augmented direct boundary integral equation at one frequency."""
     problems = frequency_problems(system, env, omega, headings)
     body_mesh = system.mesh_including_lid.merged()
     gfp = dict(free_surface=0.0, water_depth=env.capytaine_depth, wavenumber=problems[0].wavenumber)
     nb, nl = body_mesh.nb_faces, lid.nb_faces
 
-    # D_BB carries Capytaine's free term (1/2 on the hull, 1 on z = 0 panels), as in its direct solver.
-    s_bb, d_bb = gf.evaluate(body_mesh, body_mesh, **gfp, adjoint_double_layer=False,
-                             diagonal_term_in_double_layer=True)
+    # D_BB carries Capytaine's free term (1/2 on the hull, 1 on z = 0 panels), as in its direct solver;
+    # assembled per hull, so the hulls' self blocks are shared with the other arrangements' solves
+    if hulls is not None:
+        s_bb, d_bb = (np.asarray(m) for m in system_matrices(gf, hulls, blocks, **gfp, adjoint_double_layer=False))
+    else:
+        s_bb, d_bb = gf.evaluate(body_mesh, body_mesh, **gfp, adjoint_double_layer=False,
+                                 diagonal_term_in_double_layer=True)
     s_lb, d_lb = gf.evaluate(lid, body_mesh, **gfp, adjoint_double_layer=False,
                              diagonal_term_in_double_layer=False)
     s_bl, _ = gf.evaluate(body_mesh, lid, **gfp, adjoint_double_layer=False,
@@ -185,6 +191,14 @@ class LidTask(FrequencyTask):
     points: np.ndarray | None
     keep_potentials: bool
     green_function: object | None = None
+    blocks: HullBlocks | None = None
+    epsilon: float = 0.0
+    relative: bool = False
+
+    def coefficient(self, omega: float) -> tuple[complex]:
+        """The lid coefficient of ``omega`` from ``epsilon`` and ``relative`` (:func:`lid_coefficient`),
+        as the extra argument of ``self(omega, kappa)``."""
+        return (lid_coefficient(omega, self.epsilon, self.env.g, relative=self.relative),)
 
     @cached_property
     def gf(self):
@@ -193,8 +207,13 @@ class LidTask(FrequencyTask):
         return project_green_function()
 
     def __call__(self, omega: float, kappa: complex) -> xr.Dataset:
-        return _solve_frequency(self.gf, self.system, self.env, omega, self.headings, self.lid, kappa,
-                                self.points, self.keep_potentials)
+        return _solve_frequency(self.gf, self.system, self.hulls, self.blocks, self.env, omega, self.headings,
+                                self.lid, kappa, self.points, self.keep_potentials)
+
+    @cached_property
+    def hulls(self) -> HullSystem | None:
+        """The system's hulls for assembling its matrices (None: lids Capytaine generates)."""
+        return hull_system(self.bodies, self.system) if assembles(self.bodies) else None
 
     def finish(self, ds: xr.Dataset) -> xr.Dataset:
         """Excitation force and the lid's (and body panels') geometry added to solved frequencies."""
@@ -279,6 +298,26 @@ def solve_with_lid_coefficient(
     return task.finish(xr.concat(parts, dim="omega"))
 
 
+def damping_lid_sweep(bodies: list[BEMBody], env: Environment, wave_direction: Sequence[float], lid_mesh,
+                      epsilon: float, *, relative: bool = False, field_points: np.ndarray | None = None,
+                      green_function=None, keep_potentials: bool = False, cache_dir=None,
+                      blocks: HullBlocks | None = None) -> Sweep:
+    """The sweep :func:`solve_exterior_with_damping_lid` runs (arguments as there), checked and
+    ready: its task (whose ``epsilon`` and ``relative`` give each frequency's lid coefficient), the
+    finishing step and the cache it reads (for :func:`offload.bem.sweep.fill_caches_by_frequency`,
+    ``blocks`` as in :func:`offload.bem.solve.exterior_sweep`)."""
+    eps = require_range("epsilon", epsilon, 0.0, None)
+    b = np.sort(check_headings(wave_direction))
+    lid = _check_lid(lid_mesh)
+    points = _check_points(field_points)
+    key = content_hash(
+        exterior_key(bodies, env, b, None if points is None else points[:, :2], "direct+damping_lid"),
+        mesh_fingerprint(lid), eps, bool(relative), bool(keep_potentials),
+        "default" if green_function is None else str(green_function))
+    task = LidTask(bodies, env, b, lid, points, keep_potentials, green_function, blocks, eps, bool(relative))
+    return Sweep(task, FrequencyCache(cache_dir or default_cache_dir(), key), task.coefficient, task.finish)
+
+
 def solve_exterior_with_damping_lid(
     bodies: list[BEMBody],
     env: Environment,
@@ -325,18 +364,12 @@ def solve_exterior_with_damping_lid(
         ``lid_*_dissipation`` [W per unit amplitude^2], attributes ``damping_lid_epsilon`` and
         ``damping_lid_relative``.
     """
-    eps = require_range("epsilon", epsilon, 0.0, None)
     w = check_frequencies(omega, env)
-    b = np.sort(check_headings(wave_direction))
-    lid = _check_lid(lid_mesh)
-    points = _check_points(field_points)
-    cache = None
-    if use_cache:
-        key = content_hash(
-            exterior_key(bodies, env, b, None if points is None else points[:, :2], "direct+damping_lid"),
-            mesh_fingerprint(lid), eps, bool(relative), bool(keep_potentials),
-            "default" if green_function is None else str(green_function))
-        cache = FrequencyCache(cache_dir or default_cache_dir(), key)
+    sweep = damping_lid_sweep(bodies, env, wave_direction, lid_mesh, epsilon, relative=relative,
+                              field_points=field_points, green_function=green_function,
+                              keep_potentials=keep_potentials, cache_dir=cache_dir)
+    eps, b, lid, points = sweep.task.epsilon, sweep.task.headings, sweep.task.lid, sweep.task.points
+    cache = sweep.cache if use_cache else None
     parts = {}
     for om in w:
         ds = cache.load(float(om)) if cache else None
@@ -344,7 +377,7 @@ def solve_exterior_with_damping_lid(
             parts[float(om)] = ds.drop_attrs() if hasattr(ds, "drop_attrs") else ds
     missing = [float(om) for om in w if float(om) not in parts]
     if missing:
-        kappa = [lid_coefficient(om, eps, env.g, relative=relative) for om in missing]
+        kappa = [sweep.task.coefficient(om)[0] for om in missing]
         new = solve_with_lid_coefficient(bodies, env, missing, b, lid, kappa, field_points=points,
                                          green_function=green_function, keep_potentials=keep_potentials,
                                          progress=progress, executor=executor,

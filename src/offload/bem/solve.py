@@ -31,7 +31,8 @@ from tqdm.auto import tqdm
 from offload.bem.batched import solve_batch
 from offload.bem.bodies import BEMBody, capytaine_system, mesh_fingerprint
 from offload.bem.cache import FrequencyCache, content_hash, default_cache_dir
-from offload.bem.sweep import FrequencyTask, solve_frequencies
+from offload.bem.hull_blocks import HullBlockEngine, HullBlocks
+from offload.bem.sweep import FrequencyTask, Sweep, solve_frequencies
 from offload.environment import Environment
 from offload.errors import InputError, require_range
 from offload.geometry.mesh_quality import check_panel_size
@@ -59,6 +60,15 @@ def bem_solver(method: str = "indirect") -> cpt.BEMSolver:
     """The project's Capytaine solver: :func:`green_function` with the boundary integral formulation
     ``method`` ("indirect" or "direct")."""
     return cpt.BEMSolver(green_function=green_function(), method=method)
+
+
+def system_solver(bodies: list[BEMBody], system, method: str = "indirect",
+                  blocks: HullBlocks | None = None) -> cpt.BEMSolver:
+    """The solver of the Capytaine ``system`` of ``bodies``: :func:`bem_solver`'s, with the influence
+    matrices assembled per hull (:class:`~offload.bem.hull_blocks.HullBlockEngine`), each hull's
+    self blocks taken from ``blocks`` when another system of the same frequency computed them."""
+    return cpt.BEMSolver(engine=HullBlockEngine(bodies, system, blocks, green_function=green_function()),
+                         method=method)
 
 
 #: Peak memory of one frequency is about this many bytes per panel^2 (complex influence matrices:
@@ -213,10 +223,12 @@ class ExteriorTask(FrequencyTask):
     field_points: np.ndarray | None
     method: str
     deep_water_kh: float | None = None
+    blocks: HullBlocks | None = None
+    key: str = ""
 
     @cached_property
     def solver(self) -> cpt.BEMSolver:
-        return bem_solver(self.method)
+        return system_solver(self.bodies, self.system, self.method, self.blocks)
 
     def __call__(self, omega: float) -> xr.Dataset:
         return _solve_one_frequency(self.solver, self.system, self.env, omega, self.headings, self.field_points,
@@ -229,7 +241,9 @@ def exterior_key(bodies: list[BEMBody], env: Environment, headings: np.ndarray,
     switch enters only when it is on: with it off the key is that of a run without the switch."""
     # "batched": the multi-right-hand-side solve (offload.bem.batched) rounds differently from
     # Capytaine's solve_all, whose results caches of earlier versions hold
-    parts: list = [cpt.__version__, method, "prony-fortran", "batched", env.depth, env.rho, env.g,
+    # "hull-blocks": matrices assembled per hull (offload.bem.hull_blocks), a moved hull's self block
+    # computed in its own axes, which rounds differently from the joined system's
+    parts: list = [cpt.__version__, method, "prony-fortran", "batched", "hull-blocks", env.depth, env.rho, env.g,
                    np.asarray(headings, float)]
     if deep_water_kh is not None and np.isfinite(env.depth):
         parts += ["deep_water_kh", float(deep_water_kh)]
@@ -240,6 +254,24 @@ def exterior_key(bodies: list[BEMBody], env: Environment, headings: np.ndarray,
     if field_points is not None:
         parts.append(np.asarray(field_points, float))
     return content_hash(*parts)
+
+
+def exterior_sweep(bodies: list[BEMBody], env: Environment, wave_direction: Sequence[float], *,
+                   field_points: np.ndarray | None = None, cache_dir=None, use_cache: bool = True,
+                   method: str = "indirect", deep_water_kh: float | None = None,
+                   blocks: HullBlocks | None = None) -> Sweep:
+    """The sweep :func:`solve_exterior` runs (arguments as there), checked and ready: its task, its
+    cache (None without ``use_cache``). For solving several arrangements frequency by frequency
+    (:func:`offload.bem.sweep.fill_caches_by_frequency`) into the caches ``solve_exterior`` reads,
+    with ``blocks``, a store of hulls' self blocks shared between them
+    (:class:`~offload.bem.hull_blocks.HullBlocks`); the results do not depend on it."""
+    b = check_headings(wave_direction)
+    fp = None if field_points is None else np.atleast_2d(np.asarray(field_points, dtype=float))[:, :2]
+    deep_water_kh = check_deep_water_kh(deep_water_kh)
+    key = exterior_key(bodies, env, b, fp, method, deep_water_kh)
+    check_memory(bodies)
+    task = ExteriorTask(bodies, env, b, fp, method, deep_water_kh, blocks, key)
+    return Sweep(task, FrequencyCache(cache_dir or default_cache_dir(), key) if use_cache else None)
 
 
 def solve_exterior(
@@ -285,12 +317,9 @@ def solve_exterior(
         solved as deep water [rad/s]).
     """
     w = check_frequencies(omega, env)
-    b = check_headings(wave_direction)
-    fp = None if field_points is None else np.atleast_2d(np.asarray(field_points, dtype=float))[:, :2]
-    deep_water_kh = check_deep_water_kh(deep_water_kh)
-    key = exterior_key(bodies, env, b, fp, method, deep_water_kh)
-    cache = FrequencyCache(cache_dir or default_cache_dir(), key) if use_cache else None
-    check_memory(bodies)
+    sweep = exterior_sweep(bodies, env, wave_direction, field_points=field_points, cache_dir=cache_dir,
+                           use_cache=use_cache, method=method, deep_water_kh=deep_water_kh)
+    cache, key, b, deep_water_kh = sweep.cache, sweep.task.key, sweep.task.headings, sweep.task.deep_water_kh
     for body in bodies:  # a warning that names the panel size needed, before any solve
         check_panel_size(body.mesh, w, env.depth, g=env.g, field=f"mesh of {body.name}")
 
@@ -301,8 +330,7 @@ def solve_exterior(
             by_omega[float(om)] = ds
     missing = [float(om) for om in sorted(w) if float(om) not in by_omega]
     if missing:  # a fully cached run never touches the BEM
-        task = ExteriorTask(bodies, env, b, fp, method, deep_water_kh)
-        solved = solve_frequencies(task, missing, executor=executor, on_result=cache.store if cache else None,
+        solved = solve_frequencies(sweep.task, missing, executor=executor, on_result=cache.store if cache else None,
                                    progress=progress, description=description, total=len(w))
         by_omega.update(zip(missing, solved))
     parts = [by_omega[k] for k in sorted(by_omega)]
@@ -329,7 +357,7 @@ def solve_with_details(bodies: list[BEMBody], env: Environment, omega: Sequence[
     b = check_headings(wave_direction)
     check_memory(bodies)
     system = capytaine_system(bodies)
-    solver = bem_solver("indirect")
+    solver = system_solver(bodies, system, "indirect")
     results = []
     for om in tqdm(sorted(w), desc=description, unit="freq", disable=not progress, leave=False):
         results += solve_batch(solver, frequency_problems(system, env, om, b), keep_details=True)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, as_completed
+from dataclasses import dataclass
 from functools import cached_property
 
 from tqdm.auto import tqdm
@@ -93,3 +94,35 @@ def solve_frequencies(
             for future in futures:
                 future.cancel()
     return results
+
+
+def _no_extra(omega: float) -> tuple:
+    return ()
+
+
+def _unchanged(ds):
+    return ds
+
+
+@dataclass
+class Sweep:
+    """A frequency sweep ready to run: its ``task`` (a :class:`FrequencyTask`), the extra arguments
+    of each frequency ``extra(omega)``, the step ``finish(result)`` applied before a result is cached,
+    and its per-frequency ``cache`` (:class:`offload.bem.cache.FrequencyCache`)."""
+
+    task: Callable
+    cache: object
+    extra: Callable[[float], tuple] = _no_extra
+    finish: Callable = _unchanged
+
+
+def fill_caches_by_frequency(sweeps: Sequence[Sweep], omega: Sequence[float], *, progress: bool = True,
+                             description: str = "BEM") -> None:
+    """Solve every frequency of ``omega`` missing from each sweep's cache, frequency by frequency
+    (all sweeps at one frequency, then the next): solves that share work at one frequency (hull
+    blocks, :mod:`offload.bem.hull_blocks`) find it done. Here, one after another; each result is
+    cached as it is solved, so an interrupted run resumes."""
+    for om in tqdm([float(x) for x in omega], desc=description, unit="freq", disable=not progress, leave=False):
+        for sweep in sweeps:
+            if sweep.cache.load(om) is None:
+                sweep.cache.store(om, sweep.finish(sweep.task(om, *sweep.extra(om))))

@@ -1,0 +1,231 @@
+"""Influence matrices of several hulls assembled from per-hull blocks, so that the Green-function work
+of a hull with itself is done once per frequency for every arrangement it appears in (issue 10).
+
+A study solves the same two hulls in several arrangements (MPLS20: approach at 100 m and 50 m, the
+transfer position, side by side). The influence matrices S (single layer) and K (double layer or its
+adjoint) of a multi-body system split into blocks per pair of hulls (each hull with its lid). The
+free-surface Green function depends only on the horizontal distance between the two points and on
+their depths (flat sea bed), so the block of a hull with itself does not change when the hull is moved
+horizontally: it is computed once per frequency, with the hull in its own axes, kept in a
+:class:`HullBlocks` store and reused by every arrangement, while the blocks between different hulls
+are computed for each arrangement. Each block is one Capytaine ``Delhommeau.evaluate`` call, the call
+Capytaine's engine makes for the whole matrix, so the assembled matrix holds the same numbers entry for
+entry (tests/bem/test_hull_blocks.py: bit-identical for a hull at its origin, round-off for a moved one).
+
+y = 0 symmetry: a system whose hulls all keep it (every hull a y = 0 ``ReflectionSymmetricMesh`` on
+the centreline) is block-circulant, and its blocks are those of the hulls' halves: the rows of the
+half and of the mirrored half, the columns of the half (Capytaine's layout). A system that has lost it
+(a hull off the centreline, solved on its exact full mesh, :func:`offload.geometry.hulls.exact_full_mesh`)
+gets each symmetric hull's full self block from its two symmetric blocks, [[B0, B1], [B1, B0]] in the
+order (half, mirror).
+
+Used by :class:`HullBlockEngine` (a Capytaine matrix engine, for the sweeps and the drift's solve) and
+by the damping-lid solver of side-by-side studies (:mod:`offload.bem.damping_lid`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import capytaine as cpt
+import numpy as np
+from capytaine.tools.block_circulant_matrices import BlockCirculantMatrix
+
+from offload.bem.bodies import BEMBody, capytaine_body, keeps_symmetry, mesh_fingerprint
+
+
+@dataclass
+class HullBlocks:
+    """The self blocks (S, K) of hulls at one set of Green-function parameters (wavenumber, depth,
+    free surface, formulation): a store shared by the solves of one frequency. Asking for another
+    set empties it first, so it holds one frequency's blocks at a time (memory: 2 x 2 n^2 complex
+    numbers per hull of n half-hull panels with its lid, about 0.4 GB for the standard MPLS20 pair)."""
+
+    params: tuple | None = None
+    blocks: dict = field(default_factory=dict)
+    #: how many self blocks were computed and how many reused (for the benchmarks)
+    computed: int = 0
+    reused: int = 0
+
+    def get(self, key: bytes, params: tuple, compute):
+        if params != self.params:
+            self.params, self.blocks = params, {}
+        if key in self.blocks:
+            self.reused += 1
+        else:
+            self.blocks[key] = compute()
+            self.computed += 1
+        return self.blocks[key]
+
+
+def _symmetric(mesh) -> bool:
+    return getattr(mesh, "plane", None) == "xOz"
+
+
+@dataclass(frozen=True)
+class _Part:
+    """One hull of a system: its Capytaine body in place, in its own axes, and where its panels sit
+    among the system's panels (half-mesh indices for a symmetric system, full-mesh ones otherwise)."""
+
+    placed: object
+    own: object
+    key: bytes
+    rows: np.ndarray
+
+
+@dataclass(frozen=True)
+class HullSystem:
+    """The hulls of a Capytaine system as :func:`system_matrices` assembles it: whether it keeps the
+    y = 0 symmetry (block-circulant matrices over the half meshes) and its hulls."""
+
+    symmetric: bool
+    parts: list
+
+
+def hull_system(bodies: list[BEMBody], system) -> HullSystem:
+    """The hulls of ``system`` (:func:`offload.bem.bodies.capytaine_system` of ``bodies``) in its
+    panel order: every hull's mesh, then every lid, each in the order of the bodies
+    (``cpt.Multibody``; one body: hull then lid)."""
+    symmetric = keeps_symmetry(bodies)
+    placed = list(getattr(system, "bodies", [system]))
+    own = [p if b.position == (0.0, 0.0, 0.0) and symmetric else
+           capytaine_body(BEMBody(b.name, b.mesh, (0.0, 0.0, 0.0), b.lid, b.lid_panel_size, b.lid_mesh), False)
+           for p, b in zip(placed, bodies)]
+
+    def count(mesh) -> int:
+        if mesh is None:
+            return 0
+        return mesh.half.nb_faces if symmetric else mesh.nb_faces
+
+    hulls = [count(p.mesh) for p in placed]
+    lids = [count(p.lid_mesh) for p in placed]
+    hull_start = np.concatenate([[0], np.cumsum(hulls)[:-1]]).astype(int)
+    lid_start = (sum(hulls) + np.concatenate([[0], np.cumsum(lids)[:-1]])).astype(int)
+    parts = []
+    for i, (p, o, b) in enumerate(zip(placed, own, bodies)):
+        hull = np.arange(hull_start[i], hull_start[i] + hulls[i])
+        lid = np.arange(lid_start[i], lid_start[i] + lids[i])
+        if not symmetric and _symmetric(b.mesh):
+            # full mesh of a symmetric hull: (hull half, lid half, hull mirror, lid mirror), the
+            # order of its symmetric blocks' rows
+            nh, nl = hulls[i] // 2, lids[i] // 2
+            rows = np.concatenate([hull[:nh], lid[:nl], hull[nh:], lid[nl:]])
+        else:
+            rows = np.concatenate([hull, lid])
+        key = mesh_fingerprint(b.mesh) + b"|" + (b"" if b.lid_mesh is None else mesh_fingerprint(b.lid_mesh))
+        parts.append(_Part(p, o, key + repr((b.lid, b.lid_panel_size)).encode(), rows))
+    return HullSystem(symmetric, parts)
+
+
+def _evaluate(gf, rows_mesh, cols_mesh, gf_params: dict, diagonal: bool):
+    return gf.evaluate(rows_mesh, cols_mesh, diagonal_term_in_double_layer=diagonal, **gf_params)
+
+
+def _self_block(gf, part: _Part, gf_params: dict, store: HullBlocks, params: tuple, full: bool):
+    """The hull's block with itself, in its own axes: (2, n, n) symmetric blocks, or (n, n)."""
+    mesh = part.own.mesh_including_lid
+
+    def compute():
+        if _symmetric(mesh):
+            s, k = _evaluate(gf, mesh.merged(), mesh.half, gf_params, diagonal=True)
+            n = mesh.half.nb_faces
+            return s.reshape((2, n, n)), k.reshape((2, n, n))
+        return _evaluate(gf, mesh, mesh, gf_params, diagonal=True)
+
+    s, k = store.get(part.key, params, compute)
+    if full and s.ndim == 3:  # [[B0, B1], [B1, B0]] in the order (half, mirror)
+        s, k = (np.block([[b[0], b[1]], [b[1], b[0]]]) for b in (s, k))
+    return s, k
+
+
+def assembles(bodies: list[BEMBody]) -> bool:
+    """Whether :func:`system_matrices` can assemble the system of ``bodies``: every lid given as a
+    mesh (a lid that Capytaine generates depends on where the hull is)."""
+    return all(b.lid_mesh is not None or not b.lid for b in bodies)
+
+
+def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, free_surface: float,
+                    water_depth: float, wavenumber: float, adjoint_double_layer: bool):
+    """S and K of a Capytaine system of hulls with their lids (:func:`hull_system`), assembled per
+    hull pair: block-circulant ``BlockCirculantMatrix`` (2 blocks) when every hull keeps the y = 0
+    symmetry, dense arrays otherwise, as Capytaine's engine returns them. The hulls' self blocks
+    come from ``store`` (a new one when None).
+
+    Args:
+        gf: the Capytaine Green function (:func:`offload.bem.solve.green_function`).
+        hulls: the system's hulls.
+        store: self blocks shared with other systems at the same frequency.
+        free_surface, water_depth [m], wavenumber [1/m], adjoint_double_layer: Capytaine's
+            parameters (adjoint for the indirect method, the double layer for the direct one).
+    """
+    store = HullBlocks() if store is None else store
+    gf_params = dict(free_surface=free_surface, water_depth=water_depth, wavenumber=wavenumber,
+                     adjoint_double_layer=adjoint_double_layer)
+    params = (free_surface, water_depth, wavenumber, adjoint_double_layer, str(gf))
+    symmetric, parts = hulls.symmetric, hulls.parts
+    n = sum(len(p.rows) for p in parts)
+    shape = (2, n, n) if symmetric else (n, n)
+    S, K = np.zeros(shape, complex), np.zeros(shape, complex)
+    for p in parts:
+        for q in parts:
+            if p is q:
+                s, k = _self_block(gf, p, gf_params, store, params, full=not symmetric)
+            elif symmetric:
+                rows, cols = p.placed.mesh_including_lid, q.placed.mesh_including_lid
+                s, k = _evaluate(gf, rows.merged(), cols.half, gf_params, diagonal=False)
+                s, k = s.reshape((2, len(p.rows), len(q.rows))), k.reshape((2, len(p.rows), len(q.rows)))
+            else:
+                s, k = _evaluate(gf, _full(p.placed.mesh_including_lid), _full(q.placed.mesh_including_lid),
+                                 gf_params, diagonal=False)
+                s, k = _ordered(s, p, q), _ordered(k, p, q)
+            idx = np.ix_(p.rows, q.rows)
+            if symmetric:
+                S[(slice(None), *idx)], K[(slice(None), *idx)] = s, k
+            else:
+                S[idx], K[idx] = s, k
+    if symmetric:
+        return BlockCirculantMatrix(S), BlockCirculantMatrix(K)
+    return S, K
+
+
+def _full(mesh):
+    return mesh.merged() if hasattr(mesh, "merged") else mesh
+
+
+def _ordered(block: np.ndarray, p: _Part, q: _Part) -> np.ndarray:
+    """A cross block evaluated in the placed meshes' own panel order (hull then lid, each full)
+    re-ordered to the parts' row order (:func:`_parts`)."""
+    return block[np.ix_(_local(p), _local(q))]
+
+
+def _local(part: _Part) -> np.ndarray:
+    """Positions of ``part.rows`` (sorted: the placed mesh's hull then lid) in the part's row order."""
+    return np.argsort(np.argsort(part.rows))
+
+
+class HullBlockEngine(cpt.DefaultMatrixEngine):
+    """Capytaine's matrix engine with the influence matrices of the system of ``bodies`` assembled by
+    :func:`system_matrices` (self blocks from ``store``); any other pair of meshes (flow at points,
+    a tank) goes to Capytaine's own engine. Solves match Capytaine's to round-off."""
+
+    def __init__(self, bodies: list[BEMBody], system, store: HullBlocks | None = None, *, green_function=None):
+        super().__init__(green_function=green_function)
+        self.bodies, self.system, self.system_mesh = bodies, system, system.mesh_including_lid
+        self.store = HullBlocks() if store is None else store
+
+    @cached_property
+    def hulls(self) -> HullSystem:
+        return hull_system(self.bodies, self.system)
+
+    def build_matrices(self, mesh1, mesh2, **gf_params):
+        if not (mesh1 is self.system_mesh and mesh2 is self.system_mesh and assembles(self.bodies)
+                and gf_params.get("diagonal_term_in_double_layer", True)):
+            return super().build_matrices(mesh1, mesh2, **gf_params)
+        gf_params.pop("diagonal_term_in_double_layer", None)  # on: the system with itself
+        key = ("hull_blocks", tuple(sorted(gf_params.items())))
+        if key != self.last_computed_inputs:
+            self.last_computed_matrices = None  # free the former frequency's matrices first
+            self.last_computed_matrices = system_matrices(self.green_function, self.hulls, self.store, **gf_params)
+            self.last_computed_inputs = key
+        return self.last_computed_matrices
