@@ -13,6 +13,7 @@ import capytaine as cpt
 import numpy as np
 
 from offload.errors import InputError
+from offload.geometry.hulls import exact_full_mesh
 
 
 @dataclass(frozen=True)
@@ -22,7 +23,8 @@ class BEMBody:
     Attributes:
         name: body name; multi-body dof names become ``"{name}__Surge"`` etc. (Capytaine).
         mesh: wetted hull mesh (below z = 0, no lid) in the body axes; a Capytaine ``Mesh`` or
-            ``ReflectionSymmetricMesh`` (y = 0 symmetry is kept if ``position[1] == 0``).
+            ``ReflectionSymmetricMesh`` (y = 0 symmetry is kept if ``position[1] == 0``, else the exact
+            full mesh is solved, :func:`~offload.geometry.hulls.exact_full_mesh`).
         position: (x, y, z) of the body's reference point in the global frame [m]. Body axes are
             parallel to the global axes (no yaw offset).
         lid: remove irregular frequencies with a lid on the interior waterplane.
@@ -49,16 +51,29 @@ def _lid_for(mesh, panel_size: float | None):
     return lid
 
 
-def capytaine_body(body: BEMBody) -> cpt.FloatingBody:
-    """Build the Capytaine FloatingBody of ``body`` in the global frame, with rigid-body dofs."""
-    mesh = body.mesh
+def keeps_symmetry(bodies: list[BEMBody]) -> bool:
+    """Whether the system of ``bodies`` keeps the y = 0 symmetry: every hull (and given lid) a y = 0
+    ``ReflectionSymmetricMesh``, on the centreline."""
+    return all(getattr(b.mesh, "plane", None) == "xOz" and b.position[1] == 0.0
+               and (b.lid_mesh is None or getattr(b.lid_mesh, "plane", None) == "xOz") for b in bodies)
+
+
+def capytaine_body(body: BEMBody, full: bool | None = None) -> cpt.FloatingBody:
+    """Build the Capytaine FloatingBody of ``body`` in the global frame, with rigid-body dofs.
+
+    ``full``: solve the exact full mesh (:func:`~offload.geometry.hulls.exact_full_mesh`) instead of
+    the y = 0 symmetric one; default: when the body is off the centreline."""
+    mesh, lid_mesh = body.mesh, body.lid_mesh
     shift = np.asarray(body.position, dtype=float)
+    if full or (full is None and shift[1] != 0.0):  # the y = 0 symmetry is lost
+        mesh = exact_full_mesh(mesh)
+        lid_mesh = None if lid_mesh is None else exact_full_mesh(lid_mesh)
     if np.any(shift != 0.0):
         mesh = mesh.translated(shift)
     if not body.lid:
         lid = None
-    elif body.lid_mesh is not None:
-        lid = body.lid_mesh.translated(shift) if np.any(shift != 0.0) else body.lid_mesh
+    elif lid_mesh is not None:
+        lid = lid_mesh.translated(shift) if np.any(shift != 0.0) else lid_mesh
     else:
         lid = _lid_for(mesh, body.lid_panel_size)
     return cpt.FloatingBody(
@@ -76,7 +91,10 @@ def capytaine_system(bodies: list[BEMBody]):
     names = [b.name for b in bodies]
     if len(set(names)) != len(names):
         raise InputError("bodies", f"body names must be unique, got {names}")
-    cbodies = [capytaine_body(b) for b in bodies]
+    # one hull off the centreline breaks the symmetry of all: each is solved on its exact full mesh,
+    # not on the mesh Capytaine's join would merge (another discretisation, docs/geometry.md)
+    full = not keeps_symmetry(bodies)
+    cbodies = [capytaine_body(b, full) for b in bodies]
     if len(cbodies) == 1:
         return cbodies[0]
     return cpt.Multibody(cbodies)
