@@ -9,10 +9,12 @@ field of both headings is computed twice, one after the other in this run:
   columns), the hull rows taken afterwards, and the potential at every waterline Simpson point,
   as ``near_field_mean_drift`` built them before (:func:`full_mesh_operators`);
 - **now**: :func:`offload.drift.near_field.flow_operators` once for the frequency (rows on the hull
-  panels only, each distinct waterline point once), shared by both headings.
+  panels of the first half only, the y = 0 symmetric hull's second half by the reflection; each
+  distinct waterline point of the first half once), shared by both headings.
 
 Prints the panels, the times, their ratio, and the largest difference of the drift between the two
-(relative to |F|; the same integrals, so round-off). Motion amplitudes 0.1 m/m or rad/m in every dof
+(forces relative to |F|, the yaw moment to |F| L with L the hull's length; the same integrals, so
+round-off). Motion amplitudes 0.1 m/m or rad/m in every dof
 (neither the time nor the equality depends on them).
 
 Run: ``python -m benchmarks --only drift`` or ``python benchmarks/bench_drift.py [--quick]``.
@@ -57,9 +59,9 @@ def full_mesh_operators(solver, result) -> FlowOperators:
     S_wl = np.array(solver.engine.build_S_matrix(points, full, **gf))
     return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
                          water_depth=float(result.water_depth), free_surface=float(result.free_surface),
-                         columns=np.arange(full.nb_faces), gradient=gradient, waterline_starts=s, waterline_ends=e,
-                         waterline_normals=nw, waterline_points=points, waterline_potential=S_wl,
-                         waterline_index=np.arange(len(points)))
+                         columns=np.arange(full.nb_faces), reflection=None, gradient=gradient,
+                         waterline_starts=s, waterline_ends=e, waterline_normals=nw, waterline_points=points,
+                         waterline_potential=S_wl, waterline_index=np.arange(len(points)))
 
 
 def bench_drift(quick: bool = False) -> dict:
@@ -85,14 +87,16 @@ def bench_drift(quick: bool = False) -> dict:
     t_ops = time.perf_counter() - t0
     now = [near_field_mean_drift(solver, d, rad, motion, operators=ops) for d in dif]
     t_now = time.perf_counter() - t0
-    diff = max(float(np.abs(a - b).max() / np.hypot(*b[:2])) for a, b in zip(now, former))
     body = dif[0].problem.body
+    length = float(np.ptp(body.mesh.merged().vertices[:, 0]))
+    diff = max(float(np.max(np.abs(a - b) / (np.hypot(*b[:2]) * np.array([1.0, 1.0, length]))))
+               for a, b in zip(now, former))
     n_full, n_hull = body.mesh_including_lid.nb_faces, int(np.count_nonzero(body.hull_mask))
     print(f"{n_hull} hull + {n_full - n_hull} lid panels, omega {OMEGA} rad/s; BEM solve of the frequency "
           f"(6 radiation + {len(dif)} diffraction) {t_solve:.1f} s")
     print(f"near field of {len(dif)} headings: former (full-mesh gradient per heading) {t_former:.1f} s, now "
-          f"(hull rows, one build per frequency) {t_now:.1f} s, of it the build {t_ops:.1f} s; "
-          f"ratio former/now {t_former / t_now:.2f}; max |difference| / |F| {diff:.1e}", flush=True)
+          f"(half-hull rows, one build per frequency) {t_now:.1f} s, of it the build {t_ops:.1f} s; "
+          f"ratio former/now {t_former / t_now:.2f}; max |difference| / (|F|, |F| L) {diff:.1e}", flush=True)
     return {"solve_s": t_solve, "former_s": t_former, "now_s": t_now, "ratio": t_former / t_now, "max_rel_diff": diff}
 
 
