@@ -9,8 +9,7 @@ field of both headings is computed twice, one after the other in this run:
   columns), the hull rows taken afterwards, and the potential at every waterline Simpson point,
   as ``near_field_mean_drift`` built them before (:func:`full_mesh_operators`);
 - **now**: :func:`offload.drift.near_field.flow_operators` once for the frequency (rows on the hull
-  panels of the first half only, the y = 0 symmetric hull's second half by the reflection; each
-  distinct waterline point of the first half once), shared by both headings.
+  panels only, each distinct waterline point once), shared by both headings.
 
 Prints the panels, the times, their ratio, and the largest difference of the drift between the two
 (forces relative to |F|, the yaw moment to |F| L with L the hull's length; the same integrals, so
@@ -59,7 +58,7 @@ def full_mesh_operators(solver, result) -> FlowOperators:
     S_wl = np.array(solver.engine.build_S_matrix(points, full, **gf))
     return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
                          water_depth=float(result.water_depth), free_surface=float(result.free_surface),
-                         columns=np.arange(full.nb_faces), reflection=None, gradient=gradient,
+                         columns=np.arange(full.nb_faces), gradient=gradient,
                          waterline_starts=s, waterline_ends=e, waterline_normals=nw, waterline_points=points,
                          waterline_potential=S_wl, waterline_index=np.arange(len(points)))
 
@@ -95,7 +94,7 @@ def bench_drift(quick: bool = False) -> dict:
     print(f"{n_hull} hull + {n_full - n_hull} lid panels, omega {OMEGA} rad/s; BEM solve of the frequency "
           f"(6 radiation + {len(dif)} diffraction) {t_solve:.1f} s")
     print(f"near field of {len(dif)} headings: former (full-mesh gradient per heading) {t_former:.1f} s, now "
-          f"(half-hull rows, one build per frequency) {t_now:.1f} s, of it the build {t_ops:.1f} s; "
+          f"(hull rows, one build per frequency) {t_now:.1f} s, of it the build {t_ops:.1f} s; "
           f"ratio former/now {t_former / t_now:.2f}; max |difference| / (|F|, |F| L) {diff:.1e}", flush=True)
     return {"solve_s": t_solve, "former_s": t_former, "now_s": t_now, "ratio": t_former / t_now, "max_rel_diff": diff}
 

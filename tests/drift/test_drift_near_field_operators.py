@@ -4,14 +4,13 @@ masked to the hull afterwards, gives, and the drift computed with one shared bui
 must equal the drift computed result by result and the drift from operators built the former way.
 
 Body: the y = 0 symmetric box barge with its exact lid, as the FLNG is meshed: the joined mesh of
-hull and lid interleaves their halves (hull half, lid half, hull half, lid half), the columns of
-the hull-row build must be reordered (Capytaine adds the self-influence term on the leading
-diagonal), and the second half's rows come from the first half's by the reflection; and the same
-barge on plain (merged) meshes, hull faces first, every hull row built.
+hull and lid interleaves their halves (hull half, lid half, hull half, lid half), and the columns
+of the hull-row build must be reordered (Capytaine adds the self-influence term on the leading
+diagonal); and the same barge on plain (merged) meshes, hull faces first.
 
 Tolerance 1e-10 relative: both paths evaluate the same Green-function integrals panel by panel;
-only the order of the sums in the products differs (measured: velocities 1.6e-15 relative,
-waterline potentials 2.1e-15 on the symmetric barge and 0 on the plain one).
+only the order of the sums in the products differs (measured: velocities 1.6e-15 relative on both
+barges, waterline potentials 1.1e-15 on the symmetric one and 0 on the plain one).
 """
 
 from __future__ import annotations
@@ -80,11 +79,7 @@ def test_hull_rows_equal_the_full_build_masked(barge_results):
     gf = dict(free_surface=0.0, water_depth=ENV.depth, wavenumber=at_first[0].encounter_wavenumber)
     grad_full = solver.engine.build_fullK_matrix(full, full, **gf)
     S_full = solver.engine.build_S_matrix(ops.waterline_points, full, **gf)
-    # rows on the hull panels only, and of the first half of the symmetric barge (its flat panels'
-    # mirror images are exact)
-    symmetric = isinstance(body.mesh_including_lid, cpt.ReflectionSymmetricMesh)
-    assert (ops.reflection is not None) == symmetric
-    assert ops.gradient.shape == (3 * mask.sum() // (2 if symmetric else 1), full.nb_faces)
+    assert ops.gradient.shape == (3 * mask.sum(), full.nb_faces)  # rows on the hull panels only
     for r in at_first:  # 6 radiation results and 2 diffraction results
         vel, phi, phi_wl = ops.flow(r)
         ref = np.stack([grad_full[k] @ r.sources for k in range(3)], axis=-1)[mask]
