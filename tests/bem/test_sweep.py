@@ -132,3 +132,28 @@ def test_dask_damping_lid_sweep_equals_serial(dask_scheduler, tmp_path):
     assert len(_files(tmp_path)) == 2
     cached = solve_exterior_with_damping_lid(*args, cache_dir=tmp_path, use_cache=True, **kw)  # serial, from cache
     assert_same(cached, serial)
+
+
+def test_fill_caches_by_frequency_solves_only_what_is_missing(tmp_path):
+    """Frequency by frequency over two sweeps: each frequency missing from a sweep's cache is
+    solved once, finished and stored; what a cache holds is not solved again (a resumed run)."""
+    from offload.bem.cache import FrequencyCache
+    from offload.bem.sweep import Sweep, fill_caches_by_frequency
+
+    calls = []
+
+    def task(name):
+        def solve(omega, scale):
+            calls.append((name, omega))
+            return xr.Dataset({"x": ("omega", [scale * omega])}, coords={"omega": [omega]})
+        return solve
+
+    sweeps = [Sweep(task(n), FrequencyCache(tmp_path, n), extra=lambda om, s=s: (s,),
+                    finish=lambda ds: ds.assign(y=2 * ds["x"])) for n, s in (("a", 1.0), ("b", 3.0))]
+    sweeps[1].cache.store(0.8, xr.Dataset({"x": ("omega", [9.0])}, coords={"omega": [0.8]}))
+    fill_caches_by_frequency(sweeps, [0.5, 0.8], progress=False)
+    assert calls == [("a", 0.5), ("b", 0.5), ("a", 0.8)]  # by frequency, the cached one skipped
+    assert float(sweeps[1].cache.load(0.5)["y"].item()) == 3.0
+    assert float(sweeps[1].cache.load(0.8)["x"].item()) == 9.0  # untouched
+    fill_caches_by_frequency(sweeps, [0.5, 0.8], progress=False)
+    assert len(calls) == 3

@@ -176,8 +176,9 @@ def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, f
                 s, k = _evaluate(gf, rows.merged(), cols.half, gf_params, diagonal=False)
                 s, k = s.reshape((2, len(p.rows), len(q.rows))), k.reshape((2, len(p.rows), len(q.rows)))
             else:
-                s, k = _evaluate(gf, _full(p.placed.mesh_including_lid), _full(q.placed.mesh_including_lid),
-                                 gf_params, diagonal=False)
+                # plain meshes: a system without the symmetry is built on exact full meshes
+                s, k = _evaluate(gf, p.placed.mesh_including_lid, q.placed.mesh_including_lid, gf_params,
+                                 diagonal=False)
                 s, k = _ordered(s, p, q), _ordered(k, p, q)
             idx = np.ix_(p.rows, q.rows)
             if symmetric:
@@ -189,13 +190,9 @@ def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, f
     return S, K
 
 
-def _full(mesh):
-    return mesh.merged() if hasattr(mesh, "merged") else mesh
-
-
 def _ordered(block: np.ndarray, p: _Part, q: _Part) -> np.ndarray:
     """A cross block evaluated in the placed meshes' own panel order (hull then lid, each full)
-    re-ordered to the parts' row order (:func:`_parts`)."""
+    re-ordered to the parts' row order (:func:`hull_system`)."""
     return block[np.ix_(_local(p), _local(q))]
 
 
