@@ -22,6 +22,7 @@ import contextlib
 import dataclasses
 import functools
 import json
+import os
 import sys
 import tempfile
 import time
@@ -84,7 +85,10 @@ def run_stages(fidelity: str, stride: int = 1) -> tuple[dict, dict, int]:
     folder: (stage seconds, seconds of BEM solves within each stage, number of frequencies)."""
     case = load_case("mpls20")
     case = dataclasses.replace(case, fidelity=fidelity, omega=case.omega[::stride])
-    with tempfile.TemporaryDirectory(prefix=f"bench-pipeline-{fidelity}-") as out:
+    keep = os.environ.get("OFFLOAD_BENCH_KEEP")  # a folder to keep the full runs' results in
+    folder = (contextlib.nullcontext(str(Path(keep) / fidelity)) if keep and stride == 1
+              else tempfile.TemporaryDirectory(prefix=f"bench-pipeline-{fidelity}-"))
+    with folder as out:
         with warnings.catch_warnings(), bem_solve_windows() as windows:
             warnings.simplefilter("ignore")
             t0 = time.perf_counter()
