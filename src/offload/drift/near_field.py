@@ -53,13 +53,18 @@ import numpy as np
 from capytaine.bem.airy_waves import airy_waves_potential, airy_waves_velocity
 
 from offload.errors import InputError
+from offload.geometry.hulls import exact_full_mesh
 
 _ROTATIONS = ("Roll", "Pitch", "Yaw")
 _TRANSLATIONS = ("Surge", "Sway", "Heave")
 
 
 def _plain_mesh(mesh):
-    return mesh.merged() if hasattr(mesh, "merged") else mesh
+    """The full plain mesh: a symmetric one's exact mirror (Capytaine's ``merged()`` stores mirrored
+    triangles with the repeated vertex in another slot and integrates them differently, 0.2-0.4 %
+    at 8 m; docs/geometry.md), in the panel order of the symmetric solve's sources."""
+    full = exact_full_mesh(mesh)
+    return full.merged() if hasattr(full, "merged") else full  # other symmetries: Capytaine's
 
 
 def waterline_edges(mesh, tol: float = 1e-6) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
