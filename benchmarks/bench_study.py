@@ -399,7 +399,8 @@ def bench_study(quick: bool = False) -> dict:
                                              naive_bem, naive_fe, exterior_difference(motions, ext))
     d_sym, _ = _rel_diff(rel[True], rel[False])
     print(f"the two naive baselines' relative-motion RAOs differ by {d_sym:.1e} (the same panels solved with and "
-          f"without Capytaine's symmetries: round-off, the hulls' panels being flat)")
+          f"without Capytaine's symmetries: their exteriors agree with ours to round-off, printed above, so this is "
+          f"their tank BEM, Capytaine's merged full tank mesh against the quarter mesh)")
     naive = results[False]
     return dict(ratio=naive["ratio"], ratio_extrapolated=naive["ratio_extrapolated"], diff=naive["diff"],
                 diff_fe=naive["diff_fe"], careful=results[True], baselines_diff=d_sym, convergence=conv)

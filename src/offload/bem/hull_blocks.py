@@ -139,10 +139,19 @@ def _self_block(gf, part: _Part, gf_params: dict, store: HullBlocks, params: tup
     return s, k
 
 
+def _supported(mesh) -> bool:
+    """A plain ``Mesh`` or a y = 0 ``ReflectionSymmetricMesh`` of one (the symmetries assembled here)."""
+    if isinstance(mesh, cpt.Mesh):
+        return True
+    return _symmetric(mesh) and isinstance(mesh.half, cpt.Mesh)
+
+
 def assembles(bodies: list[BEMBody]) -> bool:
-    """Whether :func:`system_matrices` can assemble the system of ``bodies``: every lid given as a
-    mesh (a lid that Capytaine generates depends on where the hull is)."""
-    return all(b.lid_mesh is not None or not b.lid for b in bodies)
+    """Whether :func:`system_matrices` can assemble the system of ``bodies``: every hull and lid a
+    plain mesh or a y = 0 symmetric one (other symmetries go to Capytaine's engine), every lid given
+    as a mesh (a lid that Capytaine generates depends on where the hull is)."""
+    return all(_supported(b.mesh) and (b.lid_mesh is None and not b.lid or b.lid_mesh is not None
+                                       and _supported(b.lid_mesh)) for b in bodies)
 
 
 def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, free_surface: float,
