@@ -9,7 +9,8 @@ field of both headings is computed twice, one after the other in this run:
   columns), the hull rows taken afterwards, and the potential at every waterline Simpson point,
   as ``near_field_mean_drift`` built them before (:func:`full_mesh_operators`);
 - **now**: :func:`offload.drift.near_field.flow_operators` once for the frequency (rows on the hull
-  panels only, each distinct waterline point once), shared by both headings.
+  panels of the first half only, the y = 0 symmetric hull's second half by the reflection; each
+  distinct waterline point of the first half once), shared by both headings.
 
 Prints the panels, the times, their ratio, and the largest difference of the drift between the two
 (forces relative to |F|, the yaw moment to |F| L with L the hull's length; the same integrals, so
@@ -35,7 +36,7 @@ except ImportError:  # run as a script: python benchmarks/bench_drift.py
 from offload.bem.bodies import BEMBody
 from offload.bem.solve import solve_with_details
 from offload.case import load_case
-from offload.drift.near_field import FlowOperators, flow_operators, near_field_mean_drift, waterline_edges
+from offload.drift.near_field import FlowOperators, _plain_mesh, flow_operators, near_field_mean_drift, waterline_edges
 from offload.seakeeping import vessel_model
 
 #: Frequency of the measurement [rad/s] (the cost hardly depends on it) and the drift stage's headings.
@@ -45,9 +46,10 @@ OMEGA, HEADINGS = 0.6, (np.pi, np.pi / 2)
 def full_mesh_operators(solver, result) -> FlowOperators:
     """The near field's operators built the former way: gradient rows on every panel of hull and lid
     (columns in the joined mesh's order), the hull rows taken afterwards, and the potential at every
-    waterline Simpson point (shared end points evaluated twice)."""
+    waterline Simpson point (shared end points evaluated twice); on the discretisation the near field
+    integrates over (the exact full mesh of a y = 0 symmetric body, not Capytaine's ``merged()``)."""
     body = result.problem.body
-    full = body.mesh_including_lid.merged()
+    full = _plain_mesh(body.mesh_including_lid)
     s, e, nw = waterline_edges(body.mesh)
     points = np.concatenate([s, 0.5 * (s + e), e])
     points[:, 2] = 0.0
@@ -58,7 +60,7 @@ def full_mesh_operators(solver, result) -> FlowOperators:
     S_wl = np.array(solver.engine.build_S_matrix(points, full, **gf))
     return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
                          water_depth=float(result.water_depth), free_surface=float(result.free_surface),
-                         columns=np.arange(full.nb_faces), gradient=gradient,
+                         columns=np.arange(full.nb_faces), reflection=None, gradient=gradient,
                          waterline_starts=s, waterline_ends=e, waterline_normals=nw, waterline_points=points,
                          waterline_potential=S_wl, waterline_index=np.arange(len(points)))
 
@@ -94,7 +96,7 @@ def bench_drift(quick: bool = False) -> dict:
     print(f"{n_hull} hull + {n_full - n_hull} lid panels, omega {OMEGA} rad/s; BEM solve of the frequency "
           f"(6 radiation + {len(dif)} diffraction) {t_solve:.1f} s")
     print(f"near field of {len(dif)} headings: former (full-mesh gradient per heading) {t_former:.1f} s, now "
-          f"(hull rows, one build per frequency) {t_now:.1f} s, of it the build {t_ops:.1f} s; "
+          f"(half-hull rows, one build per frequency) {t_now:.1f} s, of it the build {t_ops:.1f} s; "
           f"ratio former/now {t_former / t_now:.2f}; max |difference| / (|F|, |F| L) {diff:.1e}", flush=True)
     return {"solve_s": t_solve, "former_s": t_former, "now_s": t_now, "ratio": t_former / t_now, "max_rel_diff": diff}
 

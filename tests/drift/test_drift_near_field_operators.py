@@ -4,13 +4,17 @@ masked to the hull afterwards, gives, and the drift computed with one shared bui
 must equal the drift computed result by result and the drift from operators built the former way.
 
 Body: the y = 0 symmetric box barge with its exact lid, as the FLNG is meshed: the joined mesh of
-hull and lid interleaves their halves (hull half, lid half, hull half, lid half), and the columns
-of the hull-row build must be reordered (Capytaine adds the self-influence term on the leading
-diagonal); and the same barge on plain (merged) meshes, hull faces first.
+hull and lid interleaves their halves (hull half, lid half, hull half, lid half), the columns of
+the hull-row build must be reordered (Capytaine adds the self-influence term on the leading
+diagonal), and the second half's rows come from the first half's by the reflection; and the same
+barge on plain (merged) meshes, hull faces first, every hull row built. Then the coarse FLNG and
+the 30 m LNGC with their lids, whose warped cells are split into triangles: the half-row build
+against the same build with every hull row (the reflection refused), fixed and moving.
 
 Tolerance 1e-10 relative: both paths evaluate the same Green-function integrals panel by panel;
 only the order of the sums in the products differs (measured: velocities 1.6e-15 relative on both
-barges, waterline potentials 1.1e-15 on the symmetric one and 0 on the plain one).
+barges, waterline potentials 2.0e-15 on the symmetric one, by the reflection, and 0 on the plain
+one).
 """
 
 from __future__ import annotations
@@ -26,11 +30,12 @@ from capytaine.bem.problems_and_results import DiffractionResult, RadiationResul
 from benchmarks.bench_drift import full_mesh_operators
 from offload.bem.bodies import BEMBody
 from offload.bem.solve import solve_with_details
+from offload.drift import near_field
 from offload.drift.mean_drift import mean_drift_from_results
 from offload.drift.near_field import flow_operators, near_field_mean_drift
 from offload.environment import Environment
 from offload.errors import InputError
-from offload.geometry.hulls import BoxHullParameters, build_hull
+from offload.geometry.hulls import BoxHullParameters, build_hull, flng_hull, lngc_hull
 
 logging.getLogger("capytaine").setLevel(logging.ERROR)
 ENV = Environment(depth=30.0, rho=1025.0, g=9.81)
@@ -74,12 +79,16 @@ def test_hull_rows_equal_the_full_build_masked(barge_results):
     at_first = [r for r in results if r.omega == OMEGAS[0]]
     ops = flow_operators(solver, at_first[-1])
     body = at_first[0].problem.body
-    full = body.mesh_including_lid.merged()
+    full = near_field._plain_mesh(body.mesh_including_lid)
     mask = np.asarray(body.hull_mask)
     gf = dict(free_surface=0.0, water_depth=ENV.depth, wavenumber=at_first[0].encounter_wavenumber)
     grad_full = solver.engine.build_fullK_matrix(full, full, **gf)
     S_full = solver.engine.build_S_matrix(ops.waterline_points, full, **gf)
-    assert ops.gradient.shape == (3 * mask.sum(), full.nb_faces)  # rows on the hull panels only
+    # rows on the hull panels only, and of the first half of the symmetric barge (its exact full
+    # mesh's mirrored faces are the first half's mirror images)
+    symmetric = isinstance(body.mesh_including_lid, cpt.ReflectionSymmetricMesh)
+    assert (ops.reflection is not None) == symmetric
+    assert ops.gradient.shape == (3 * mask.sum() // (2 if symmetric else 1), full.nb_faces)
     for r in at_first:  # 6 radiation results and 2 diffraction results
         vel, phi, phi_wl = ops.flow(r)
         ref = np.stack([grad_full[k] @ r.sources for k in range(3)], axis=-1)[mask]
@@ -139,3 +148,78 @@ def test_operators_of_another_frequency_are_refused(barge_results):
     d0, d1 = [r for r in results if isinstance(r, DiffractionResult) and r.wave_direction == HEADINGS[0]]
     with pytest.raises(InputError, match="operators"):
         near_field_mean_drift(solver, d1, operators=flow_operators(solver, d0))
+
+
+# --------------------------------------------------------------------------------------------------
+# rows on the first half of a y = 0 symmetric hull with triangles (warped cells split), against
+# every hull row built
+# --------------------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module", params=["flng_coarse", "lngc_30m"])
+def hull_with_triangles(request):
+    # the coarse FLNG (43 of its 238 half-hull panels triangles) and the 30 m LNGC (72 of 95), both
+    # with their lids; one frequency, two headings
+    hull = flng_hull("coarse") if request.param == "flng_coarse" else lngc_hull(30.0)
+    half_faces = np.asarray(hull.wetted.half.faces)
+    assert np.count_nonzero(half_faces[:, 2] == half_faces[:, 3]) > 40
+    solver, results = solve_with_details([BEMBody("hull", hull.wetted, lid_mesh=hull.lid)], ENV, (0.6,), HEADINGS,
+                                         progress=False)
+    return solver, results
+
+
+def _every_row(monkeypatch, solver, result):
+    """The operators with every hull row built (the reflection refused)."""
+    with monkeypatch.context() as m:
+        m.setattr(near_field, "_reflection", lambda *args: None)
+        return flow_operators(solver, result)
+
+
+def test_half_rows_equal_every_row_with_triangles(hull_with_triangles, monkeypatch):
+    # the exact full mesh's mirrored triangles keep their repeated vertex in the last slot: the
+    # reflection identity holds to round-off (measured: velocities 1e-14 relative on the FLNG,
+    # 5e-13 on the LNGC, whose centreline panels are close to their mirror images; waterline
+    # potentials 3e-15), so 1e-10
+    solver, results = hull_with_triangles
+    ops = flow_operators(solver, results[0])
+    every = _every_row(monkeypatch, solver, results[0])
+    body = results[0].problem.body
+    n_hull = int(np.count_nonzero(body.hull_mask))
+    assert ops.reflection is not None and every.reflection is None
+    assert ops.gradient.shape[0] == 3 * n_hull // 2 and every.gradient.shape[0] == 3 * n_hull
+    # the same waterline Simpson points, in another order (the drift sums over them)
+    a, b = np.lexsort(ops.waterline_points.T), np.lexsort(every.waterline_points.T)
+    np.testing.assert_array_equal(ops.waterline_points[a], every.waterline_points[b])
+    for r in results:
+        vel, phi, phi_wl = ops.flow(r)
+        vel_ref, phi_ref, phi_wl_ref = every.flow(r)
+        assert _rel(vel, vel_ref) < RTOL, r
+        assert _rel(phi_wl[a], phi_wl_ref[b]) < RTOL, r
+        np.testing.assert_array_equal(phi, phi_ref)
+
+
+@pytest.mark.parametrize("moving", [False, True])
+def test_half_row_drift_equals_every_row_drift(hull_with_triangles, monkeypatch, moving):
+    solver, results = hull_with_triangles
+    rads = [r for r in results if isinstance(r, RadiationResult)]
+    rng = np.random.default_rng(3)
+    motion = ({r.radiating_dof: complex(*(0.3 * rng.standard_normal(2))) for r in rads} if moving else None)
+    body = results[0].problem.body
+    length = float(np.ptp(body.mesh.merged().vertices[:, 0]))
+    for d in (r for r in results if isinstance(r, DiffractionResult)):
+        half = near_field_mean_drift(solver, d, rads if moving else (), motion)
+        every = near_field_mean_drift(solver, d, rads if moving else (), motion,
+                                      operators=_every_row(monkeypatch, solver, d))
+        force = np.hypot(*every[:2])
+        assert force > 0
+        err = np.abs(half - every) / (force * np.array([1.0, 1.0, length]))
+        assert np.all(err < RTOL), (d.wave_direction, err)
+
+
+def test_capytaine_merged_mesh_is_not_taken_for_an_exact_mirror(hull_with_triangles):
+    # Capytaine's merged() starts a mirrored face at its last vertex (a triangle's repeated vertex
+    # in another slot): integrated differently, its rows may not come from the reflection
+    solver, results = hull_with_triangles
+    body = results[0].problem.body
+    mesh, mask = body.mesh_including_lid, np.asarray(body.hull_mask)
+    assert near_field._reflection(mesh, near_field._plain_mesh(mesh), mask) is not None
+    assert near_field._reflection(mesh, mesh.merged(), mask) is None

@@ -40,8 +40,9 @@ at the floating cylinder's heave resonance, where the flow round the bilge corne
 The influence operators that turn a source distribution into these velocities and waterline
 potentials depend on the body, the frequency and the water depth only, not on the heading or the
 radiating dof: :func:`flow_operators` builds them once per (body, frequency), with rows on the hull
-panels only (the sources stay on the hull and the lid), and every result of that frequency reuses
-them (:func:`offload.drift.mean_drift.mean_drift_from_results` groups the results so).
+panels only (the sources stay on the hull and the lid), of the first half only on a y = 0
+symmetric mesh, and every result of that frequency reuses them
+(:func:`offload.drift.mean_drift.mean_drift_from_results` groups the results so).
 """
 
 from __future__ import annotations
@@ -104,22 +105,34 @@ class FlowOperators:
     """Influence operators of one body at one frequency and water depth, shared by every diffraction
     and radiation result solved there (:func:`flow_operators`).
 
+    A body whose joined mesh of hull and lid is mirror-symmetric (Capytaine's
+    ``ReflectionSymmetricMesh`` about y = 0, reflection R; its plain mesh the exact full mesh, the
+    second half the exact mirror image of the first face by face: :func:`_reflection`) has rows on
+    its first half only: the Green function of a free surface over a flat bed keeps its value when
+    R moves both points, so grad G(R p, q) = R grad G(p, R q), and the velocity at the mirror image
+    R p of a panel centre p is R times the velocity at p of the mirrored source distribution (its
+    two halves swapped); the same for the potential at the mirrored waterline points.
+
     Attributes:
         body: the Capytaine ``FloatingBody`` they were built for.
         wavenumber: wavenumber k of the Green function [rad/m].
         water_depth: water depth [m] (``inf`` for deep water); free_surface: its z [m].
         columns: face of the joined hull and lid mesh (``body.mesh_including_lid``, merged) carried
-            by each column: the hull faces first (Capytaine adds the self-influence term on the
-            leading diagonal; a symmetric body's joined mesh interleaves halves of hull and lid),
-            then the lid's.
-        gradient: (3 n_hull, n_sources) gradient of the Green function's source integrals at the
-            hull panel centres [1/m]: row 3 i + k its component k at panel i, panels in the order
-            of ``body.mesh``'s faces.
-        waterline_starts, waterline_ends: (n_edges, 3) end points of the hull's waterline edges [m].
+            by each column: the rows' hull faces first (Capytaine adds the self-influence term on
+            the leading diagonal; a symmetric body's joined mesh interleaves halves of hull and
+            lid), then the lid's; with a symmetry, the first half so ordered, then its mirror
+            image face by face.
+        reflection: diagonal of R (3,) for a mirror-symmetric body, None otherwise.
+        gradient: (3 n_rows, n_sources) gradient of the Green function's source integrals at the
+            hull panel centres of the rows [1/m]: row 3 i + k its component k at panel i; the rows
+            all hull panels in the order of ``body.mesh``'s faces, or those of the first half.
+        waterline_starts, waterline_ends: (n_edges, 3) end points of the hull's waterline edges [m]
+            (with a symmetry: the first half's edges, then their mirror images).
         waterline_normals: (n_edges, 2) unit horizontal normals of those edges, out of the body.
         waterline_points: (3 n_edges, 3) Simpson points: all starts, all midpoints, all ends [m].
         waterline_potential: (n_points, n_sources) source integrals of the Green function at the
-            distinct ones of those points [m]; waterline_index: the distinct point of each.
+            distinct Simpson points of the rows' edges [m]; waterline_index: the distinct point of
+            each of those edges' Simpson points (starts, midpoints, ends).
     """
 
     body: object
@@ -127,6 +140,7 @@ class FlowOperators:
     water_depth: float
     free_surface: float
     columns: np.ndarray
+    reflection: np.ndarray | None
     gradient: np.ndarray
     waterline_starts: np.ndarray
     waterline_ends: np.ndarray
@@ -155,8 +169,15 @@ class FlowOperators:
                                           "flow_operators(solver, result)")
         sigma = np.asarray(result.sources)[self.columns]
         vel = (self.gradient @ sigma).reshape(-1, 3)
+        wl = (self.waterline_potential @ sigma)[self.waterline_index]
+        if self.reflection is not None:
+            mirrored = np.roll(sigma, sigma.size // 2)  # the two halves swapped
+            vel = np.concatenate([vel, (self.gradient @ mirrored).reshape(-1, 3) * self.reflection])
+            wl_mirrored = (self.waterline_potential @ mirrored)[self.waterline_index]
+            # starts, midpoints, ends: the first half's edges', each followed by their mirrors'
+            wl = np.concatenate([wl.reshape(3, -1), wl_mirrored.reshape(3, -1)], axis=1).ravel()
         phi = np.asarray(result.potential)[np.asarray(self.body.hull_mask)]
-        return vel, phi, (self.waterline_potential @ sigma)[self.waterline_index]
+        return vel, phi, wl
 
 
 def _simpson_points(starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
@@ -166,29 +187,55 @@ def _simpson_points(starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
     return points
 
 
+def _reflection(mesh, full, mask: np.ndarray) -> np.ndarray | None:
+    """Diagonal of the reflection R about y = 0 when ``full`` (the plain mesh of ``mesh``, the
+    joined hull and lid) is its first half, then that half's exact mirror image face by face, each
+    mirrored face reversed about its first vertex as :func:`offload.geometry.hulls.exact_full_mesh`
+    builds it (a triangle's repeated vertex in the last slot), and the hull ``mask`` alike in both
+    halves; None for any other mesh (every hull row is then built)."""
+    if getattr(mesh, "plane", None) != "xOz":
+        return None
+    r = np.array([1.0, -1.0, 1.0])
+    half = full.nb_faces // 2
+    if 2 * half != full.nb_faces or not np.array_equal(mask[:half], mask[half:]):
+        return None
+    # the identity holds to round-off only if Capytaine integrates the mirrored panels as the mirror
+    # images of the first half's: the same vertices in the same slots (Capytaine's own merged()
+    # starts a mirrored face at its last vertex, a triangle's repeated vertex then in another slot,
+    # and integrates it differently, 1.4e-4 of the FLNG's drift |F|: docs/bem-levers.md (d))
+    V, F = np.asarray(full.vertices), np.asarray(full.faces)
+    first, second = F[:half], F[half:]
+    slots = np.where((first[:, 2] == first[:, 3])[:, None], [0, 2, 1, 1], [0, 3, 2, 1])
+    expected = (V[first] * r)[np.arange(half)[:, None], slots]
+    scale = np.abs(V).max()
+    if (not np.allclose(V[second], expected, rtol=0.0, atol=1e-12 * scale)
+            or not np.allclose(full.faces_centers[half:], full.faces_centers[:half] * r, rtol=0.0,
+                               atol=1e-12 * scale)):
+        return None
+    return r
+
+
 def flow_operators(solver, result) -> FlowOperators:
     """Build the :class:`FlowOperators` of ``result``'s body at its frequency and water depth with
     ``solver``'s engine (Capytaine's ``build_fullK_matrix`` and ``build_S_matrix``): the Green
-    function's gradient with rows on the hull panels only (the lid's rows are never used) and its
-    potential at the distinct Simpson points of the waterline edges; columns on the hull and the
-    lid, where the sources live. ``result`` is any diffraction or radiation result of that body and
-    frequency.
-
-    (A y = 0 symmetric body could have rows on its first half only, grad G(R p, q) = R grad G(p, R q)
-    with R the reflection: 5.75x instead of about 3x on the standard FLNG, but Capytaine's
-    integrals over the mirrored half's panels are not exactly those of the first half mirrored (a
-    triangle's vertices come in another order), and the drift changed by 1.4e-4 of |F| instead of
-    round-off: docs/bem-levers.md (d).)"""
+    function's gradient with rows on the hull panels only (the lid's rows are never used), and of
+    the first half only for a y = 0 symmetric mesh whose mirrored half is exact (:func:`_reflection`;
+    the second half's by the reflection in :meth:`FlowOperators.flow`, about 5x faster on the
+    standard FLNG, docs/bem-levers.md (d)), and its potential at the distinct Simpson points of the
+    waterline edges of those panels; columns on the hull and the lid, where the sources live.
+    ``result`` is any diffraction or radiation result of that body and frequency."""
     body = result.problem.body
     full = _plain_mesh(body.mesh_including_lid)
     mask = np.asarray(body.hull_mask)
-    columns = np.concatenate([np.flatnonzero(mask), np.flatnonzero(~mask)])
+    reflection = _reflection(body.mesh_including_lid, full, mask)
+    part = mask if reflection is None else mask[:mask.size // 2]
+    order = np.concatenate([np.flatnonzero(part), np.flatnonzero(~part)])
+    columns = order if reflection is None else np.concatenate([order, order + part.size])
     sources = full if np.array_equal(columns, np.arange(full.nb_faces)) else full.extract_faces(columns)
-    rows = sources.extract_faces(np.arange(np.count_nonzero(mask)))
+    rows = sources.extract_faces(np.arange(np.count_nonzero(part)))
     s, e, nw = waterline_edges(rows)
-    points = _simpson_points(s, e)
     # an edge's start is its neighbour's end: evaluate each distinct point once
-    distinct, index = np.unique(points, axis=0, return_inverse=True)
+    distinct, index = np.unique(_simpson_points(s, e), axis=0, return_inverse=True)
     gf = dict(free_surface=result.free_surface, water_depth=result.water_depth,
               wavenumber=result.encounter_wavenumber)
     # Capytaine fills a Fortran-ordered (3, n, m) array: as a (3 n, m) matrix it is the same memory,
@@ -198,11 +245,14 @@ def flow_operators(solver, result) -> FlowOperators:
     gradient = gradient.reshape((3 * gradient.shape[1], gradient.shape[2]), order="F")
     # np.array: above 500 points Capytaine returns a LazyMatrix that rebuilds its rows on every product
     S_wl = np.array(solver.engine.build_S_matrix(distinct, sources, **gf))
+    if reflection is not None:
+        s, e, nw = (np.concatenate([s, s * reflection]), np.concatenate([e, e * reflection]),
+                    np.concatenate([nw, nw * reflection[:2]]))
     return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
                          water_depth=float(result.water_depth), free_surface=float(result.free_surface),
-                         columns=columns, gradient=gradient, waterline_starts=s, waterline_ends=e,
-                         waterline_normals=nw, waterline_points=points, waterline_potential=S_wl,
-                         waterline_index=index.ravel())
+                         columns=columns, reflection=reflection, gradient=gradient, waterline_starts=s,
+                         waterline_ends=e, waterline_normals=nw, waterline_points=_simpson_points(s, e),
+                         waterline_potential=S_wl, waterline_index=index.ravel())
 
 
 def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion: dict[str, complex] | None = None,
