@@ -280,8 +280,11 @@ def stage_transfer(ctx: RunContext) -> dict:
     summary = {}
     done = {}
     if ctx.executor is None:  # every arrangement's exterior, frequency by frequency: shared hull blocks
-        _quiet(prefetch_transfer_exteriors, ctx.case, list(ctx.case.transfer), cache_dir=ctx.cache,
-               progress=ctx.progress)
+        blocks = _quiet(prefetch_transfer_exteriors, ctx.case, list(ctx.case.transfer), cache_dir=ctx.cache,
+                        progress=ctx.progress)
+        if blocks is not None and blocks.computed:
+            ctx.log(f"[transfer] exteriors of all arrangements frequency by frequency: {blocks.computed} hull "
+                    f"self blocks computed, {blocks.reused} reused")
     for name in ctx.case.transfer:
         ctx.log(f"[transfer] {name}")
         both = {}
