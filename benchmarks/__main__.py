@@ -1,6 +1,6 @@
 """``python -m benchmarks [--quick] [--only NAME ...]``: run the benchmark suite (benchmarks/README.md).
 
-Default: the full suite (about 70 minutes on a 2-core machine: ``pipeline`` about 30, ``study`` about 25). ``--quick``: coarse meshes and few
+Default: the full suite (about 70 minutes on a 2-core machine: ``pipeline`` about 23, ``study`` about 30). ``--quick``: coarse meshes and few
 frequencies (1-3 minutes); the tank benchmark (benchmarks/bench_tanks.py, no quick mode of its own) is
 skipped by ``--quick`` unless named with ``--only tanks``. ``--only`` takes one or more of the names
 below (repeat the option or separate by commas).
