@@ -24,6 +24,8 @@ def hulls():
 
 def _bodies(hulls, y):
     (a, b) = hulls
+    if y is None:  # one hull, moved along x (keeps its symmetry)
+        return [BEMBody("b", b.wetted, (-220.0, 0.0, 0.0), lid_mesh=b.lid)]
     return [BEMBody("a", a.wetted, (0.0, 0.0, 0.0), lid_mesh=a.lid), BEMBody("b", b.wetted, (-220.0, y, 0.0), lid_mesh=b.lid)]
 
 
@@ -31,11 +33,11 @@ def _dense(m):
     return np.asarray(m.blocks) if isinstance(m, BlockCirculantMatrix) else np.asarray(m)
 
 
-@pytest.mark.parametrize("y", [0.0, 45.0])
+@pytest.mark.parametrize("y", [0.0, 45.0, None])
 @pytest.mark.parametrize("adjoint", [True, False])
 def test_assembled_matrices_equal_capytaines(hulls, y, adjoint):
     """Same entries as Capytaine's engine on the joined system: block-circulant on the centreline,
-    dense off it (exact full meshes). 1e-12 of the largest entry: the moved hull's self block is
+    dense off it (exact full meshes); one hull alone (None) is its own self block. 1e-12 of the largest entry: the moved hull's self block is
     computed in its own axes, where the coordinates round differently (measured 1e-16)."""
     bodies = _bodies(hulls, y)
     system = capytaine_system(bodies)

@@ -173,6 +173,10 @@ def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, f
                      adjoint_double_layer=adjoint_double_layer)
     params = (free_surface, water_depth, wavenumber, adjoint_double_layer, str(gf))
     symmetric, parts = hulls.symmetric, hulls.parts
+    if len(parts) == 1 and (symmetric or not _symmetric(parts[0].own.mesh)):
+        # one hull solved as it is stored: its self block is the matrix (no copy: half the memory)
+        s, k = _self_block(gf, parts[0], gf_params, store, params, full=False)
+        return (BlockCirculantMatrix(s), BlockCirculantMatrix(k)) if symmetric else (s, k)
     n = sum(len(p.rows) for p in parts)
     shape = (2, n, n) if symmetric else (n, n)
     S, K = np.zeros(shape, complex), np.zeros(shape, complex)
