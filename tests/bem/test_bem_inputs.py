@@ -38,3 +38,7 @@ def test_memory_estimate_refuses_a_run_that_would_not_fit():
     assert need == 48 * mesh.nb_faces**2
     with pytest.raises(InputError, match="GiB per frequency"):
         check_memory(bodies, available=need)  # 80 % of exactly the need is not enough
+    # a pair also keeps each hull's self blocks (offload.bem.hull_blocks): + 48 n_i^2 per hull
+    n = mesh.nb_faces
+    pair = [BEMBody("s", mesh, lid=False), BEMBody("t", mesh, (30.0, 0.0, 0.0), lid=False)]
+    assert check_memory(pair) == 48 * ((2 * n) ** 2 + 2 * n**2)

@@ -72,7 +72,10 @@ def system_solver(bodies: list[BEMBody], system, method: str = "indirect",
 
 
 #: Peak memory of one frequency is about this many bytes per panel^2 (complex influence matrices:
-#: S, K and the LU; measured 0.76-1.3 x 3 N^2 16 B on this machine, benchmarks/README.md).
+#: S, K and the LU; measured 0.72-1.06 x 3 N^2 16 B at N = 4,046 on this machine, benchmarks/README.md),
+#: plus as much per hull panel^2 of a multi-body system (its hulls' self blocks, kept for the other
+#: arrangements and expanded without symmetry, offload.bem.hull_blocks: coarse tandem pair without
+#: symmetry 1.57 x 3 N^2 16 B measured, 1.05 x this estimate).
 BYTES_PER_PANEL_SQUARED = 3 * 16
 #: Share of the machine's memory a run may plan to use.
 MEMORY_SHARE = 0.8
@@ -85,16 +88,20 @@ def physical_memory() -> int:
 
 def check_memory(bodies: list[BEMBody], available: int | None = None) -> int:
     """Estimated peak memory [bytes] of one frequency of ``bodies`` (every hull and lid panel counted,
-    the y = 0 symmetry halving nothing in the estimate: it is an upper bound); raise
+    the y = 0 symmetry halving nothing in the estimate: it is an upper bound; a multi-body system's
+    hull blocks counted, :data:`BYTES_PER_PANEL_SQUARED`); raise
     :class:`InputError` with a suggestion if it exceeds ``MEMORY_SHARE`` of the memory."""
-    n = 0
+    per_hull = []
     for b in bodies:
-        n += int(b.mesh.nb_faces)
+        n = int(b.mesh.nb_faces)
         if b.lid and b.lid_mesh is not None:
             n += int(b.lid_mesh.nb_faces)
         elif b.lid:
             n += int(0.6 * b.mesh.nb_faces)  # a generated lid: about 60 % of the hull's panels (coarse hulls)
-    need = BYTES_PER_PANEL_SQUARED * n * n
+        per_hull.append(n)
+    n = sum(per_hull)
+    blocks = sum(m * m for m in per_hull) if len(per_hull) > 1 else 0
+    need = BYTES_PER_PANEL_SQUARED * (n * n + blocks)
     limit = MEMORY_SHARE * (physical_memory() if available is None else available)
     if need > limit:
         raise InputError("fidelity", f"{n} panels (lids included) need about {need / 2**30:.1f} GiB per frequency, "
