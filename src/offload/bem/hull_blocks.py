@@ -89,7 +89,7 @@ def hull_system(bodies: list[BEMBody], system) -> HullSystem:
     (``cpt.Multibody``; one body: hull then lid)."""
     symmetric = keeps_symmetry(bodies)
     placed = list(getattr(system, "bodies", [system]))
-    own = [p if b.position == (0.0, 0.0, 0.0) and symmetric else
+    own = [p if tuple(map(float, b.position)) == (0.0, 0.0, 0.0) and symmetric else
            capytaine_body(BEMBody(b.name, b.mesh, (0.0, 0.0, 0.0), b.lid, b.lid_panel_size, b.lid_mesh), False)
            for p, b in zip(placed, bodies)]
 
