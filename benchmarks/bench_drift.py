@@ -36,7 +36,8 @@ except ImportError:  # run as a script: python benchmarks/bench_drift.py
 from offload.bem.bodies import BEMBody
 from offload.bem.solve import solve_with_details
 from offload.case import load_case
-from offload.drift.near_field import FlowOperators, _plain_mesh, flow_operators, near_field_mean_drift, waterline_edges
+from offload.drift.near_field import FlowOperators, flow_operators, near_field_mean_drift, waterline_edges
+from offload.geometry.hulls import exact_full_mesh
 from offload.seakeeping import vessel_model
 
 #: Frequency of the measurement [rad/s] (the cost hardly depends on it) and the drift stage's headings.
@@ -49,7 +50,7 @@ def full_mesh_operators(solver, result) -> FlowOperators:
     waterline Simpson point (shared end points evaluated twice); on the discretisation the near field
     integrates over (the exact full mesh of a y = 0 symmetric body, not Capytaine's ``merged()``)."""
     body = result.problem.body
-    full = _plain_mesh(body.mesh_including_lid)
+    full = exact_full_mesh(body.mesh_including_lid)
     s, e, nw = waterline_edges(body.mesh)
     points = np.concatenate([s, 0.5 * (s + e), e])
     points[:, 2] = 0.0

@@ -215,11 +215,20 @@ def test_half_row_drift_equals_every_row_drift(hull_with_triangles, monkeypatch,
         assert np.all(err < RTOL), (d.wave_direction, err)
 
 
-def test_capytaine_merged_mesh_is_not_taken_for_an_exact_mirror(hull_with_triangles):
-    # Capytaine's merged() starts a mirrored face at its last vertex (a triangle's repeated vertex
-    # in another slot): integrated differently, its rows may not come from the reflection
+def test_the_plain_mesh_is_the_exact_mirror_the_reflection_needs(hull_with_triangles):
+    # the reflection's rows are exact only if the second half's panels are the first half's mirror
+    # images, centres and vertex slots alike (Capytaine's merged() moves a triangle's repeated
+    # vertex to another slot: its centres agree, its integrals do not)
     solver, results = hull_with_triangles
     body = results[0].problem.body
     mesh, mask = body.mesh_including_lid, np.asarray(body.hull_mask)
-    assert near_field._reflection(mesh, near_field._plain_mesh(mesh), mask) is not None
-    assert near_field._reflection(mesh, mesh.merged(), mask) is None
+    assert near_field._reflection(mesh, mask) is not None
+    full = near_field._plain_mesh(mesh)
+    half = full.nb_faces // 2
+    r = np.array([1.0, -1.0, 1.0])
+    V, F = np.asarray(full.vertices), np.asarray(full.faces)
+    slots = np.where((F[:half, 2] == F[:half, 3])[:, None], [0, 2, 1, 1], [0, 3, 2, 1])
+    mirrored = (V[F[:half]] * r)[np.arange(half)[:, None], slots]
+    assert np.allclose(V[F[half:]], mirrored, rtol=0.0, atol=1e-12 * np.abs(V).max())
+    assert np.allclose(full.faces_centers[half:], full.faces_centers[:half] * r, rtol=0.0,
+                       atol=1e-12 * np.abs(V).max())

@@ -162,8 +162,7 @@ def test_panel_size_vs_shortest_wave(box):
 def test_split_non_planar_gives_flat_triangles_of_the_same_surface():
     # a saddle quad (one corner lifted by 0.3 m on a 1 m square) next to a flat one
     v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0.3], [0, 1, 0], [2, 0, 0], [2, 1, 0]], float)
-    f = np.array([[0, 1, 2, 3], [1, 4, 5, 2]])
-    f[1] = [1, 4, 5, 5]  # a triangle stays as it is
+    f = np.array([[0, 1, 2, 3], [1, 4, 5, 5]])  # the triangle (last vertex repeated) stays as it is
     from offload.geometry.mesh_quality import split_non_planar, warp
     assert warp(v, f)[0] > 0.2 and warp(v, f)[1] == 0.0
     v2, f2 = split_non_planar(v, f)

@@ -44,7 +44,7 @@ class HullBlocks:
 
     params: tuple | None = None
     blocks: dict = field(default_factory=dict)
-    #: how many self blocks were computed and how many reused (for the benchmarks)
+    #: how many self blocks were computed and how many reused (the main job logs them)
     computed: int = 0
     reused: int = 0
 

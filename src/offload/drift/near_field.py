@@ -187,32 +187,20 @@ def _simpson_points(starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
     return points
 
 
-def _reflection(mesh, full, mask: np.ndarray) -> np.ndarray | None:
-    """Diagonal of the reflection R about y = 0 when ``full`` (the plain mesh of ``mesh``, the
-    joined hull and lid) is its first half, then that half's exact mirror image face by face, each
-    mirrored face reversed about its first vertex as :func:`offload.geometry.hulls.exact_full_mesh`
-    builds it (a triangle's repeated vertex in the last slot), and the hull ``mask`` alike in both
-    halves; None for any other mesh (every hull row is then built)."""
+def _reflection(mesh, mask: np.ndarray) -> np.ndarray | None:
+    """Diagonal of the reflection R about y = 0 for a y = 0 ``ReflectionSymmetricMesh`` (the joined
+    hull and lid) whose hull ``mask`` is alike in both halves; None for any other mesh (every hull
+    row is then built). Its plain mesh (:func:`_plain_mesh`, i.e.
+    :func:`offload.geometry.hulls.exact_full_mesh`) is the first half, then that half's exact
+    mirror image face by face, which the identity needs to hold to round-off: Capytaine's own
+    merged() would integrate the mirrored triangles differently (1.4e-4 of the FLNG's drift |F|,
+    docs/bem-levers.md (d))."""
     if getattr(mesh, "plane", None) != "xOz":
         return None
-    r = np.array([1.0, -1.0, 1.0])
-    half = full.nb_faces // 2
-    if 2 * half != full.nb_faces or not np.array_equal(mask[:half], mask[half:]):
+    half = mask.size // 2
+    if 2 * half != mask.size or not np.array_equal(mask[:half], mask[half:]):
         return None
-    # the identity holds to round-off only if Capytaine integrates the mirrored panels as the mirror
-    # images of the first half's: the same vertices in the same slots (Capytaine's own merged()
-    # starts a mirrored face at its last vertex, a triangle's repeated vertex then in another slot,
-    # and integrates it differently, 1.4e-4 of the FLNG's drift |F|: docs/bem-levers.md (d))
-    V, F = np.asarray(full.vertices), np.asarray(full.faces)
-    first, second = F[:half], F[half:]
-    slots = np.where((first[:, 2] == first[:, 3])[:, None], [0, 2, 1, 1], [0, 3, 2, 1])
-    expected = (V[first] * r)[np.arange(half)[:, None], slots]
-    scale = np.abs(V).max()
-    if (not np.allclose(V[second], expected, rtol=0.0, atol=1e-12 * scale)
-            or not np.allclose(full.faces_centers[half:], full.faces_centers[:half] * r, rtol=0.0,
-                               atol=1e-12 * scale)):
-        return None
-    return r
+    return np.array([1.0, -1.0, 1.0])
 
 
 def flow_operators(solver, result) -> FlowOperators:
@@ -227,7 +215,7 @@ def flow_operators(solver, result) -> FlowOperators:
     body = result.problem.body
     full = _plain_mesh(body.mesh_including_lid)
     mask = np.asarray(body.hull_mask)
-    reflection = _reflection(body.mesh_including_lid, full, mask)
+    reflection = _reflection(body.mesh_including_lid, mask)
     part = mask if reflection is None else mask[:mask.size // 2]
     order = np.concatenate([np.flatnonzero(part), np.flatnonzero(~part)])
     columns = order if reflection is None else np.concatenate([order, order + part.size])
