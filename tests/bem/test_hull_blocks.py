@@ -38,17 +38,52 @@ def _dense(m):
 def test_assembled_matrices_equal_capytaines(hulls, y, adjoint):
     """Same entries as Capytaine's engine on the joined system: block-circulant on the centreline,
     dense off it (exact full meshes); one hull alone (None) is its own self block. 1e-12 of the largest entry: the moved hull's self block is
-    computed in its own axes, where the coordinates round differently (measured 1e-16)."""
+    computed in its own axes, where the coordinates round differently (measured 1e-16). Blocks
+    between hulls by Capytaine too (``far_series=False``); with the series: the next test."""
     bodies = _bodies(hulls, y)
     system = capytaine_system(bodies)
     mesh = system.mesh_including_lid
     ref = bem_solver().engine.build_matrices(mesh, mesh, **GF, adjoint_double_layer=adjoint)
-    got = system_matrices(green_function(), hull_system(bodies, system), **GF, adjoint_double_layer=adjoint)
+    got = system_matrices(green_function(), hull_system(bodies, system), **GF, adjoint_double_layer=adjoint,
+                          far_series=False)
     for r, g in zip(ref, got):
         assert type(r) is type(g)
         r, g = _dense(r), _dense(g)
         assert g.shape == r.shape
         assert np.max(np.abs(g - r)) <= 1e-12 * np.max(np.abs(r))
+
+
+@pytest.mark.parametrize("y", [0.0, 45.0, None])
+def test_far_series_matrices_close_to_capytaines(hulls, y):
+    """With the far pairs by the series (the default; offload.bem.near_far, whose tests check the
+    near pairs bit for bit): within 2e-3 of the largest entry of Capytaine's blocks (its own
+    tabulation error on far pairs is about 1e-3 of an entry, tests/bem/test_green_series.py;
+    measured here 5e-4 to 1.2e-3), and not equal (the series is in use)."""
+    bodies = _bodies(hulls, y)
+    h = hull_system(bodies, capytaine_system(bodies))
+    for adjoint in (False, True):
+        ref = system_matrices(green_function(), h, **GF, adjoint_double_layer=adjoint, far_series=False)
+        got = system_matrices(green_function(), h, **GF, adjoint_double_layer=adjoint)
+        for r, g in zip(ref, got):
+            r, g = _dense(r), _dense(g)
+            assert 0 < np.max(np.abs(g - r)) <= 2e-3 * np.max(np.abs(r))
+
+
+@pytest.mark.parametrize("method", ["direct", "indirect"])
+def test_far_series_solve_close_to_capytaine(hulls, method):
+    """Forces of the pair solved with the series between the hulls against all-Capytaine blocks:
+    within 5e-3 of the largest force of each problem (the entries' difference, above, carried
+    through the solve; measured 2.4e-3 (indirect) on these 30 m and 15 m panels at 60 m depth)."""
+    import capytaine as cpt
+    bodies = _bodies(hulls, 0.0)
+    system = capytaine_system(bodies)
+    problems = frequency_problems(system, Environment(depth=60.0), 0.7, np.radians([0.0, 60.0]))
+    res = [solve_batch(cpt.BEMSolver(engine=HullBlockEngine(bodies, system, green_function=green_function(),
+                                                            far_series=far), method=method), problems)
+           for far in (False, True)]
+    for r, g in zip(*res):
+        f_r, f_g = np.array(list(r.forces.values())), np.array(list(g.forces.values()))
+        assert np.max(np.abs(f_g - f_r)) <= 5e-3 * np.max(np.abs(f_r))
 
 
 def test_a_store_shares_self_blocks_and_changes_nothing(hulls):
@@ -72,15 +107,16 @@ def test_a_store_shares_self_blocks_and_changes_nothing(hulls):
 
 @pytest.mark.parametrize("method", ["direct", "indirect"])
 def test_engine_solves_as_capytaine_does(hulls, method):
-    """Forces and potentials of the batched solve with the block engine against Capytaine's engine:
-    1e-10 relative (round-off of two factorisations)."""
+    """Forces and potentials of the batched solve with the block engine (blocks between hulls by
+    Capytaine) against Capytaine's engine: 1e-10 relative (round-off of two factorisations)."""
     bodies = _bodies(hulls, 0.0)
     env = Environment(depth=60.0)
     system = capytaine_system(bodies)
     problems = frequency_problems(system, env, 0.7, np.radians([0.0, 60.0]))
     ref = solve_batch(bem_solver(method), problems, keep_details=True)
     import capytaine as cpt
-    solver = cpt.BEMSolver(engine=HullBlockEngine(bodies, system, green_function=green_function()), method=method)
+    solver = cpt.BEMSolver(engine=HullBlockEngine(bodies, system, green_function=green_function(), far_series=False),
+                           method=method)
     got = solve_batch(solver, problems, keep_details=True)
     for r, g in zip(ref, got):
         f_r, f_g = np.array(list(r.forces.values())), np.array(list(g.forces.values()))

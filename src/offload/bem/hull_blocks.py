@@ -8,9 +8,12 @@ free-surface Green function depends only on the horizontal distance between the 
 their depths (flat sea bed), so the block of a hull with itself does not change when the hull is moved
 horizontally: it is computed once per frequency, with the hull in its own axes, kept in a
 :class:`HullBlocks` store and reused by every arrangement, while the blocks between different hulls
-are computed for each arrangement. Each block is one Capytaine ``Delhommeau.evaluate`` call, the call
-Capytaine's engine makes for the whole matrix, so the assembled matrix holds the same numbers entry for
-entry (tests/bem/test_hull_blocks.py: bit-identical for a hull at its origin, round-off for a moved one).
+are computed for each arrangement. Every block takes its far panel pairs from the finite-depth Green
+function's eigenfunction series and its near ones from Capytaine's ``Delhommeau.evaluate``
+(:mod:`offload.bem.near_far`; the blocks between the standard MPLS20 hulls 9-15x faster); with
+``far_series=False`` each block is one ``evaluate`` call, the call Capytaine's engine makes for the
+whole matrix, and the assembled matrix holds the engine's numbers entry for entry
+(tests/bem/test_hull_blocks.py: bit-identical for a hull at its origin, round-off for a moved one).
 
 y = 0 symmetry: a system whose hulls all keep it (every hull a y = 0 ``ReflectionSymmetricMesh`` on
 the centreline) is block-circulant, and its blocks are those of the hulls' halves: the rows of the
@@ -25,6 +28,7 @@ by the damping-lid solver of side-by-side studies (:mod:`offload.bem.damping_lid
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -33,6 +37,7 @@ import numpy as np
 from capytaine.tools.block_circulant_matrices import BlockCirculantMatrix
 
 from offload.bem.bodies import BEMBody, capytaine_body, keeps_symmetry, mesh_fingerprint
+from offload.bem.near_far import influence_block
 
 
 @dataclass
@@ -118,20 +123,21 @@ def hull_system(bodies: list[BEMBody], system) -> HullSystem:
     return HullSystem(symmetric, parts)
 
 
-def _evaluate(gf, rows_mesh, cols_mesh, gf_params: dict, diagonal: bool):
+def _evaluate(gf, rows_mesh, cols_mesh, gf_params: dict, diagonal: bool = False):
     return gf.evaluate(rows_mesh, cols_mesh, diagonal_term_in_double_layer=diagonal, **gf_params)
 
 
-def _self_block(gf, part: _Part, gf_params: dict, store: HullBlocks, params: tuple):
-    """The hull's block with itself, in its own axes: (2, n, n) symmetric blocks, or (n, n)."""
+def _self_block(evaluate, part: _Part, gf_params: dict, store: HullBlocks, params: tuple):
+    """The hull's block with itself, in its own axes: (2, n, n) symmetric blocks, or (n, n).
+    ``evaluate(rows_mesh, cols_mesh, gf_params, diagonal)`` gives a block."""
     mesh = part.own.mesh_including_lid
 
     def compute():
         if _symmetric(mesh):
-            s, k = _evaluate(gf, mesh.merged(), mesh.half, gf_params, diagonal=True)
+            s, k = evaluate(mesh.merged(), mesh.half, gf_params, diagonal=True)
             n = mesh.half.nb_faces
             return s.reshape((2, n, n)), k.reshape((2, n, n))
-        return _evaluate(gf, mesh, mesh, gf_params, diagonal=True)
+        return evaluate(mesh, mesh, gf_params, diagonal=True)
 
     return store.get(part.key, params, compute)
 
@@ -170,7 +176,7 @@ def assembles(bodies: list[BEMBody]) -> bool:
 
 
 def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, free_surface: float,
-                    water_depth: float, wavenumber: float, adjoint_double_layer: bool):
+                    water_depth: float, wavenumber: float, adjoint_double_layer: bool, far_series: bool = True):
     """S and K of a Capytaine system of hulls with their lids (:func:`hull_system`), assembled per
     hull pair: block-circulant ``BlockCirculantMatrix`` (2 blocks) when every hull keeps the y = 0
     symmetry, dense arrays otherwise, as Capytaine's engine returns them. The hulls' self blocks
@@ -182,15 +188,19 @@ def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, f
         store: self blocks shared with other systems at the same frequency.
         free_surface, water_depth [m], wavenumber [1/m], adjoint_double_layer: Capytaine's
             parameters (adjoint for the indirect method, the double layer for the direct one).
+        far_series: every block with its far pairs by the eigenfunction series
+            (:func:`offload.bem.near_far.influence_block`); False: Capytaine's for every pair, the
+            matrices then equal Capytaine's engine's to round-off.
     """
     store = HullBlocks() if store is None else store
     gf_params = dict(free_surface=free_surface, water_depth=water_depth, wavenumber=wavenumber,
                      adjoint_double_layer=adjoint_double_layer)
-    params = (free_surface, water_depth, wavenumber, adjoint_double_layer, str(gf))
+    params = (free_surface, water_depth, wavenumber, adjoint_double_layer, str(gf), far_series)
+    evaluate = functools.partial(influence_block if far_series else _evaluate, gf)
     symmetric, parts = hulls.symmetric, hulls.parts
     if len(parts) == 1 and (symmetric or not _symmetric(parts[0].own.mesh)):
         # one hull solved as it is stored: its self block is the matrix (no copy: half the memory)
-        s, k = _self_block(gf, parts[0], gf_params, store, params)
+        s, k = _self_block(evaluate, parts[0], gf_params, store, params)
         return (BlockCirculantMatrix(s), BlockCirculantMatrix(k)) if symmetric else (s, k)
     n = sum(len(p.rows) for p in parts)
     shape = (2, n, n) if symmetric else (n, n)
@@ -198,7 +208,7 @@ def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, f
     for p in parts:
         for q in parts:
             if p is q:
-                s, k = _self_block(gf, p, gf_params, store, params)
+                s, k = _self_block(evaluate, p, gf_params, store, params)
                 if not symmetric and s.ndim == 3:
                     # a symmetric hull's full self block [[B0, B1], [B1, B0]], rows (half, mirror)
                     half, mirror = np.split(p.rows, 2)
@@ -210,14 +220,13 @@ def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, f
                 rows, cols = p.rows, q.rows
             elif symmetric:
                 placed_rows, placed_cols = p.placed.mesh_including_lid, q.placed.mesh_including_lid
-                s, k = _evaluate(gf, placed_rows.merged(), placed_cols.half, gf_params, diagonal=False)
+                s, k = evaluate(placed_rows.merged(), placed_cols.half, gf_params)
                 s, k = s.reshape((2, len(p.rows), len(q.rows))), k.reshape((2, len(p.rows), len(q.rows)))
                 rows, cols = p.rows, q.rows
             else:
                 # plain meshes: a system without the symmetry is built on exact full meshes, whose
                 # panels (hull then lid) are the hull's system panels in the system's order
-                s, k = _evaluate(gf, p.placed.mesh_including_lid, q.placed.mesh_including_lid, gf_params,
-                                 diagonal=False)
+                s, k = evaluate(p.placed.mesh_including_lid, q.placed.mesh_including_lid, gf_params)
                 rows, cols = np.sort(p.rows), np.sort(q.rows)
             _place(S, rows, cols, s)
             _place(K, rows, cols, k)
@@ -231,8 +240,10 @@ class HullBlockEngine(cpt.DefaultMatrixEngine):
     :func:`system_matrices` (self blocks from ``store``); any other pair of meshes (flow at points,
     a tank) goes to Capytaine's own engine. Solves match Capytaine's to round-off."""
 
-    def __init__(self, bodies: list[BEMBody], system, store: HullBlocks | None = None, *, green_function=None):
+    def __init__(self, bodies: list[BEMBody], system, store: HullBlocks | None = None, *, green_function=None,
+                 far_series: bool = True):
         super().__init__(green_function=green_function)
+        self.far_series = far_series
         self.bodies, self.system, self.system_mesh = bodies, system, system.mesh_including_lid
         self.store = HullBlocks() if store is None else store
 
@@ -248,6 +259,7 @@ class HullBlockEngine(cpt.DefaultMatrixEngine):
         key = ("hull_blocks", tuple(sorted(gf_params.items())))
         if key != self.last_computed_inputs:
             self.last_computed_matrices = None  # free the former frequency's matrices first
-            self.last_computed_matrices = system_matrices(self.green_function, self.hulls, self.store, **gf_params)
+            self.last_computed_matrices = system_matrices(self.green_function, self.hulls, self.store, **gf_params,
+                                                           far_series=self.far_series)
             self.last_computed_inputs = key
         return self.last_computed_matrices

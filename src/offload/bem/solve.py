@@ -254,6 +254,8 @@ def exterior_key(bodies: list[BEMBody], env: Environment, headings: np.ndarray,
                    np.asarray(headings, float)]
     if deep_water_kh is not None and np.isfinite(env.depth):
         parts += ["deep_water_kh", float(deep_water_kh)]
+    # far panel pairs by the eigenfunction series (offload.bem.near_far)
+    parts.append("far-series")
     for b in bodies:
         # a lone body's results do not depend on its name (its dofs are unprefixed): share them
         parts += [b.name if len(bodies) > 1 else "", mesh_fingerprint(b.mesh), tuple(map(float, b.position)), b.lid, b.lid_panel_size,
