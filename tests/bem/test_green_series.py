@@ -131,3 +131,21 @@ def test_against_capytaine_on_small_panels(omega):
         capy = -4 * np.pi * s[0, 0] / _panel(R, 0, zeta).faces_areas[0]
         ours, _ = _g(omega, np.array([[0.0, 0.0, z]]), np.array([[R, 0.0, zeta]]))
         assert abs(ours[0, 0] - capy) < 5e-3 * abs(ours[0, 0])
+
+
+def test_gradient_is_the_derivative_of_the_single_layer():
+    """The full gradient at the collocation point against centred differences of G along x, y, z:
+    1e-6 of its largest component."""
+    rng = np.random.default_rng(9)
+    rows = np.column_stack([rng.uniform(-50, 50, 4), rng.uniform(-20, 20, 4), rng.uniform(-12, -1, 4)])
+    cols = np.column_stack([rng.uniform(80, 200, 3), rng.uniform(-20, 20, 3), rng.uniform(-12, -1, 3)])
+    k0 = wavenumber(0.7, H, G)
+    S, grad = far_blocks(rows, np.zeros((4, 3)), cols, np.zeros((3, 3)), np.ones(3), nu=0.49 / G, wavenumber=k0,
+                         depth=H, near=np.zeros((4, 3), bool), adjoint_double_layer=True, early_dot_product=False)
+    d = 1e-3
+    fd = np.zeros_like(grad)
+    for c in range(3):
+        e = np.zeros(3)
+        e[c] = d
+        fd[c] = (_g(0.7, rows + e, cols)[0] - _g(0.7, rows - e, cols)[0]) / (2 * d) / (-4 * np.pi)
+    assert np.max(np.abs(grad - fd)) < 1e-6 * np.max(np.abs(grad))

@@ -61,3 +61,19 @@ def test_infinite_depth_is_capytaines(meshes):
     got = influence_block(gf, a, b, params)
     for r, g in zip(ref, got):
         assert np.array_equal(g, r)
+
+
+def test_gradient_near_pairs_are_capytaines_and_far_pairs_close(meshes):
+    """The gradient at the collocation points (``early_dot_product=False``, the drift's flow): near
+    entries, the diagonal term included, Capytaine's bit for bit; far ones within 2e-3 of its
+    largest entry."""
+    a, _ = meshes
+    rows, cols = a.merged(), a.merged()
+    gf = green_function()
+    params = dict(GF, adjoint_double_layer=True)
+    _, ref = gf.evaluate(rows, cols, **params, early_dot_product=False, diagonal_term_in_double_layer=True)
+    _, got = influence_block(gf, rows, cols, params, diagonal=True, early_dot_product=False)
+    near = near_pairs(Panels.of(rows), Panels.of(cols))
+    assert got.shape == ref.shape == (3, rows.nb_faces, cols.nb_faces)
+    assert np.array_equal(got[:, near], ref[:, near])
+    assert 0 < np.max(np.abs(got - ref)) <= 2e-3 * np.max(np.abs(ref))

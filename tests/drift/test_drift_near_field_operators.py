@@ -11,6 +11,10 @@ barge on plain (merged) meshes, hull faces first, every hull row built. Then the
 the 30 m LNGC with their lids, whose warped cells are split into triangles: the half-row build
 against the same build with every hull row (the reflection refused), fixed and moving.
 
+Both paths evaluate the Green function with Capytaine here (``capytaine_gradient``, autouse): the
+operators' far pairs by the series (offload.bem.near_far) are checked against Capytaine's in
+tests/bem/test_near_far.py; these tests check what the rows and the reflection do.
+
 Tolerance 1e-10 relative: both paths evaluate the same Green-function integrals panel by panel;
 only the order of the sums in the products differs (measured: velocities 1.6e-15 relative on both
 barges, waterline potentials 2.0e-15 on the symmetric one, by the reflection, and 0 on the plain
@@ -41,6 +45,15 @@ logging.getLogger("capytaine").setLevel(logging.ERROR)
 ENV = Environment(depth=30.0, rho=1025.0, g=9.81)
 OMEGAS, HEADINGS = (0.7, 1.1), (np.pi, 2.0)
 RTOL = 1e-10
+
+
+@pytest.fixture(autouse=True)
+def capytaine_gradient(monkeypatch):
+    """flow_operators with Capytaine's evaluation of every pair (module docstring)."""
+    def evaluate(gf, rows, cols, params, diagonal=False, early_dot_product=True):
+        return gf.evaluate(rows, cols, **params, diagonal_term_in_double_layer=diagonal,
+                           early_dot_product=early_dot_product)
+    monkeypatch.setattr(near_field, "influence_block", evaluate)
 
 
 @pytest.fixture(scope="module", params=["symmetric", "plain"])

@@ -39,13 +39,14 @@ from functools import cached_property
 
 import capytaine as cpt
 import numpy as np
-import scipy.linalg as sla
 import xarray as xr
 from capytaine.bem.airy_waves import airy_waves_free_surface_elevation
 
 from offload.bem.bodies import BEMBody, mesh_fingerprint
 from offload.bem.cache import FrequencyCache, content_hash, default_cache_dir
 from offload.bem.hull_blocks import HullBlocks, HullSystem, assembles, hull_system, system_matrices
+from offload.bem.batched import refined_solve
+from offload.bem.near_far import influence_block
 from offload.bem.solve import check_frequencies, check_headings, exterior_key, frequency_problems
 from offload.bem.solve import green_function as project_green_function
 from offload.bem.sweep import FrequencyTask, Sweep, solve_frequencies
@@ -109,18 +110,17 @@ def _solve_frequency(gf, system, hulls: HullSystem | None, blocks: HullBlocks | 
     else:
         s_bb, d_bb = gf.evaluate(body_mesh, body_mesh, **gfp, adjoint_double_layer=False,
                                  diagonal_term_in_double_layer=True)
-    s_lb, d_lb = gf.evaluate(lid, body_mesh, **gfp, adjoint_double_layer=False,
-                             diagonal_term_in_double_layer=False)
-    s_bl, _ = gf.evaluate(body_mesh, lid, **gfp, adjoint_double_layer=False,
-                          diagonal_term_in_double_layer=False)
-    s_ll, _ = gf.evaluate(lid, lid, **gfp, adjoint_double_layer=False,
-                          diagonal_term_in_double_layer=False)
+    # the lid's blocks with the far pairs by the series, as the hulls' (offload.bem.near_far)
+    s_lb, d_lb = influence_block(gf, lid, body_mesh, dict(gfp, adjoint_double_layer=False))
+    s_bl, _ = influence_block(gf, body_mesh, lid, dict(gfp, adjoint_double_layer=False))
+    s_ll, _ = influence_block(gf, lid, lid, dict(gfp, adjoint_double_layer=False))
 
     # free term on the lid: 1 (the Rankine singularity and its image coincide on z = 0)
     lhs = np.block([[d_bb, kappa * s_bl], [d_lb, np.eye(nl) + kappa * s_ll]])
     vn = np.column_stack([p.boundary_condition for p in problems]).astype(complex)
     rhs = np.vstack([s_bb @ vn, s_lb @ vn])
-    phi = sla.lu_solve(sla.lu_factor(lhs, overwrite_a=True, check_finite=False), rhs, check_finite=False)
+    del s_bb, d_bb  # the solve keeps lhs and its single-precision factors: free these first
+    phi = refined_solve(lhs, rhs)
     phi_b, phi_l = phi[:nb], phi[nb:]
 
     results = []

@@ -122,8 +122,34 @@ def radial_tables(s: Series, min_distance: float, max_distance: float, step: flo
 
 
 @numba.njit(parallel=True, cache=True)
+def _far_range(rows, cols, near):
+    """Smallest and largest horizontal distance [m] of the pairs not in ``near`` (inf, -inf: none)."""
+    nr = rows.shape[0]
+    lo, hi = np.full(nr, np.inf), np.full(nr, -np.inf)
+    for i in numba.prange(nr):
+        for j in range(cols.shape[0]):
+            if not near[i, j]:
+                r = np.sqrt((cols[j, 0] - rows[i, 0]) ** 2 + (cols[j, 1] - rows[i, 1]) ** 2)
+                lo[i] = min(lo[i], r)
+                hi[i] = max(hi[i], r)
+    return lo.min(), hi.max()
+
+
+@numba.njit(parallel=True, cache=True)
+def near_mask(rows, rows_radii, cols, cols_radii, factor, minimum):
+    """(n, m) bool: pairs whose centres are closer horizontally than max(factor (r_i + r_j), minimum) [m]."""
+    nr, nc = rows.shape[0], cols.shape[0]
+    out = np.empty((nr, nc), np.bool_)
+    for i in numba.prange(nr):
+        for j in range(nc):
+            reach = max(factor * (rows_radii[i] + cols_radii[j]), minimum)
+            out[i, j] = (cols[j, 0] - rows[i, 0]) ** 2 + (cols[j, 1] - rows[i, 1]) ** 2 < reach * reach
+    return out
+
+
+@numba.njit(parallel=True, cache=True)
 def _far_kernel(rows, rows_normals, cols, cols_normals, cols_areas, near, k, c, z_rows, dz_rows, z_cols, dz_cols,
-                start, step, prop, ev, log_tol, adjoint, S, K):
+                start, step, prop, ev, log_tol, adjoint, full, S, K, grad):
     nr, nc, terms = rows.shape[0], cols.shape[0], k.shape[0]
     scale = -1.0 / (4.0 * np.pi)
     for i in numba.prange(nr):
@@ -166,19 +192,26 @@ def _far_kernel(rows, rows_normals, cols, cols_normals, cols_areas, near, k, c, 
             g += gr
             dgr += dgrr
             dgz += dgzr
-            if adjoint:  # along the normal of panel i, d/dx of R = (x - xi) / R
-                dn = dgr * (-(dx * rows_normals[i, 0] + dy * rows_normals[i, 1]) / r) + dgz * rows_normals[i, 2]
+            w = scale * cols_areas[j]
+            S[i, j] = w * g
+            if full:  # the gradient at the collocation point: d/dx of R = (x - xi) / R
+                grad[0, i, j] = -w * dgr * dx / r
+                grad[1, i, j] = -w * dgr * dy / r
+                grad[2, i, j] = w * dgz
+            elif adjoint:  # along the normal of panel i
+                K[i, j] = w * (dgr * (-(dx * rows_normals[i, 0] + dy * rows_normals[i, 1]) / r) + dgz * rows_normals[i, 2])
             else:  # along the normal of panel j, d/dxi of R = (xi - x) / R
-                dn = dgr * ((dx * cols_normals[j, 0] + dy * cols_normals[j, 1]) / r) + dgz * cols_normals[j, 2]
-            S[i, j] = scale * cols_areas[j] * g
-            K[i, j] = scale * cols_areas[j] * dn
+                K[i, j] = w * (dgr * ((dx * cols_normals[j, 0] + dy * cols_normals[j, 1]) / r) + dgz * cols_normals[j, 2])
 
 
 def far_blocks(rows_centres: np.ndarray, rows_normals: np.ndarray, cols_centres: np.ndarray,
                cols_normals: np.ndarray, cols_areas: np.ndarray, *, nu: float, wavenumber: float,
-               depth: float, near: np.ndarray, adjoint_double_layer: bool) -> tuple[np.ndarray, np.ndarray]:
+               depth: float, near: np.ndarray, adjoint_double_layer: bool, early_dot_product: bool = True
+               ) -> tuple[np.ndarray, np.ndarray]:
     """One-point S and K (Capytaine's normalisation, module docstring) of every pair of panels
-    not marked in ``near``; the near entries are 0 (for the caller to fill).
+    not marked in ``near``; the near entries are 0 (for the caller to fill). With
+    ``early_dot_product`` False, K is the gradient at the collocation points, (3, n, m), as
+    Capytaine's ``evaluate`` returns it (``adjoint_double_layer`` then must be True).
 
     Args:
         rows_centres, rows_normals: (n, 3) collocation points [m] and their panels' unit normals.
@@ -187,23 +220,27 @@ def far_blocks(rows_centres: np.ndarray, rows_normals: np.ndarray, cols_centres:
         near: (n, m) bool, the pairs to skip; the others must be at least 1 m apart horizontally.
         adjoint_double_layer: K along the rows' normals (indirect method) instead of the columns'.
     """
+    if not early_dot_product and not adjoint_double_layer:
+        raise ValueError("the full gradient is the adjoint double layer's: adjoint_double_layer=True")
     rows_centres, cols_centres = np.ascontiguousarray(rows_centres, float), np.ascontiguousarray(cols_centres, float)
-    d = np.hypot(rows_centres[:, None, 0] - cols_centres[None, :, 0], rows_centres[:, None, 1] - cols_centres[None, :, 1])
-    far = ~near
-    if not far.any():
-        return np.zeros(d.shape, complex), np.zeros(d.shape, complex)
-    lo, hi = d[far].min(), d[far].max()
+    shape = (len(rows_centres), len(cols_centres))
+    near = np.ascontiguousarray(near)
+    grad_shape = (3, *shape) if not early_dot_product else (3, 1, 1)
+    lo, hi = _far_range(rows_centres, cols_centres, near)
+    if not lo <= hi:  # no far pair
+        return np.zeros(shape, complex), np.zeros(shape if early_dot_product else grad_shape, complex)
     if lo < 1.0:
         raise ValueError(f"far pairs must be at least 1 m apart horizontally, got {lo:.3g} m")
     s = series(nu, wavenumber, depth, lo)
     tab = radial_tables(s, lo, hi)
     z_rows, dz_rows = s.vertical(rows_centres[:, 2])
     z_cols, dz_cols = s.vertical(cols_centres[:, 2])
-    S = np.zeros(d.shape, complex)
-    K = np.zeros_like(S)
+    S = np.zeros(shape, complex)
+    K = np.zeros(shape if early_dot_product else (1, 1), complex)
+    grad = np.zeros(grad_shape, complex)
     _far_kernel(rows_centres, np.ascontiguousarray(rows_normals, float), cols_centres,
                 np.ascontiguousarray(cols_normals, float), np.ascontiguousarray(cols_areas, float),
-                np.ascontiguousarray(near), s.k, s.c, z_rows, dz_rows, z_cols, dz_cols, tab.start, tab.step,
+                near, s.k, s.c, z_rows, dz_rows, z_cols, dz_cols, tab.start, tab.step,
                 tab.propagating, np.ascontiguousarray(tab.evanescent), -np.log(SERIES_TOLERANCE),
-                bool(adjoint_double_layer), S, K)
-    return S, K
+                bool(adjoint_double_layer), not early_dot_product, S, K, grad)
+    return S, (K if early_dot_product else grad)

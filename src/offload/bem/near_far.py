@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from offload.bem.green_series import far_blocks
+from offload.bem.green_series import far_blocks, near_mask
 
 #: A pair is near when its centres are closer than this many times the sum of the panels' radii
 #: (centre to farthest vertex). At 4 the one-point entries agree with Capytaine's exact
@@ -68,14 +68,13 @@ class Panels:
 
 def near_pairs(rows: Panels, cols: Panels) -> np.ndarray:
     """(rows, cols) bool: the pairs evaluated by Capytaine (module docstring)."""
-    d = np.hypot(rows.faces_centers[:, None, 0] - cols.faces_centers[None, :, 0],
-                 rows.faces_centers[:, None, 1] - cols.faces_centers[None, :, 1])
-    reach = NEAR_FACTOR * (rows.faces_radiuses[:, None] + cols.faces_radiuses[None, :])
-    return (d < np.maximum(reach, NEAR_MINIMUM))
+    return near_mask(np.ascontiguousarray(rows.faces_centers, float), np.ascontiguousarray(rows.faces_radiuses, float),
+                     np.ascontiguousarray(cols.faces_centers, float), np.ascontiguousarray(cols.faces_radiuses, float),
+                     NEAR_FACTOR, NEAR_MINIMUM)
 
 
-def influence_block(gf, rows_mesh, cols_mesh, gf_params: dict, diagonal: bool = False
-                    ) -> tuple[np.ndarray, np.ndarray]:
+def influence_block(gf, rows_mesh, cols_mesh, gf_params: dict, diagonal: bool = False,
+                    early_dot_product: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """S and K of Capytaine's ``evaluate`` between ``rows_mesh`` (collocation points) and
     ``cols_mesh`` (sources): far pairs by the series, near ones by Capytaine (module docstring).
 
@@ -89,8 +88,10 @@ def influence_block(gf, rows_mesh, cols_mesh, gf_params: dict, diagonal: bool = 
             one), ``adjoint_double_layer``.
         diagonal: add the double layer's diagonal term, Capytaine's ``diagonal_term_in_double_layer``:
             the first min(n, m) panels of the two meshes are the same ones (a hull with itself).
+        early_dot_product: False: K is the gradient at the collocation points (3, n, m), as
+            Capytaine's (``adjoint_double_layer`` True).
     """
-    params = dict(gf_params, diagonal_term_in_double_layer=False)
+    params = dict(gf_params, diagonal_term_in_double_layer=False, early_dot_product=early_dot_product)
     depth, k = float(params["water_depth"]), float(params["wavenumber"])
     if params["free_surface"] != 0.0 or not np.isfinite(depth) or not 0.0 < k < np.inf:
         return gf.evaluate(rows_mesh, cols_mesh, **dict(params, diagonal_term_in_double_layer=diagonal))
@@ -99,7 +100,7 @@ def influence_block(gf, rows_mesh, cols_mesh, gf_params: dict, diagonal: bool = 
     near = near_pairs(rows, cols)
     S, K = far_blocks(rows.faces_centers, rows.faces_normals, cols.faces_centers, cols.faces_normals,
                       cols.faces_areas, nu=k * np.tanh(k * depth), wavenumber=k, depth=depth, near=near,
-                      adjoint_double_layer=bool(params["adjoint_double_layer"]))
+                      adjoint_double_layer=bool(params["adjoint_double_layer"]), early_dot_product=early_dot_product)
     same = min(rows.nb_faces, cols.nb_faces) if diagonal else 0
     near_rows = np.flatnonzero(near.any(axis=1))
     near_rows = near_rows[np.argsort(rows.faces_centers[near_rows, 0], kind="stable")]
@@ -115,8 +116,9 @@ def influence_block(gf, rows_mesh, cols_mesh, gf_params: dict, diagonal: bool = 
 
 
 def _write_near(S: np.ndarray, K: np.ndarray, near: np.ndarray, i: np.ndarray, j: np.ndarray, block) -> None:
-    """Capytaine's (s, k) of rows i and columns j written over the near entries among them."""
-    index = np.ix_(i, j)
-    mask = near[index]
+    """Capytaine's (s, k) of rows i and columns j written over the near entries among them (k a
+    normal derivative or, leading axis of 3, the gradient)."""
+    mask = near[np.ix_(i, j)]
     for out, b in zip((S, K), block):
+        index = (..., i[:, None], j[None, :])
         out[index] = np.where(mask, b, out[index])

@@ -53,6 +53,7 @@ from dataclasses import dataclass
 import numpy as np
 from capytaine.bem.airy_waves import airy_waves_potential, airy_waves_velocity
 
+from offload.bem.near_far import influence_block
 from offload.errors import InputError
 from offload.geometry.hulls import exact_full_mesh
 
@@ -205,8 +206,8 @@ def _reflection(mesh, mask: np.ndarray) -> np.ndarray | None:
 
 def flow_operators(solver, result) -> FlowOperators:
     """Build the :class:`FlowOperators` of ``result``'s body at its frequency and water depth with
-    ``solver``'s engine (Capytaine's ``build_fullK_matrix`` and ``build_S_matrix``): the Green
-    function's gradient with rows on the hull panels only (the lid's rows are never used), and of
+    ``solver``'s Green function: its gradient (as Capytaine's ``build_fullK_matrix``, with the far
+    pairs by the series, :func:`offload.bem.near_far.influence_block`) with rows on the hull panels only (the lid's rows are never used), and of
     the first half only for a y = 0 symmetric mesh whose mirrored half is exact (:func:`_reflection`;
     the second half's by the reflection in :meth:`FlowOperators.flow`, about 5x faster on the
     standard FLNG, docs/bem-levers.md (d)), and its potential at the distinct Simpson points of the
@@ -229,7 +230,8 @@ def flow_operators(solver, result) -> FlowOperators:
     # Capytaine fills a Fortran-ordered (3, n, m) array: as a (3 n, m) matrix it is the same memory,
     # one product per flow (each component of the 3-D array is a strided view, which numpy
     # multiplies 12x slower: measured at standard, 1,624 x 2,608)
-    gradient = solver.engine.build_fullK_matrix(rows, sources, **gf)
+    gradient = influence_block(solver.engine.green_function, rows, sources, dict(gf, adjoint_double_layer=True),
+                               diagonal=True, early_dot_product=False)[1]
     gradient = gradient.reshape((3 * gradient.shape[1], gradient.shape[2]), order="F")
     # np.array: above 500 points Capytaine returns a LazyMatrix that rebuilds its rows on every product
     S_wl = np.array(solver.engine.build_S_matrix(distinct, sources, **gf))
