@@ -16,12 +16,14 @@ Capytaine's Delhommeau function (tabulated, with a Prony fit of the sea bed's ef
 same per pair as near the source. The propagating coefficient is written in the form stable at
 large k_0 h: (nu^2 - k_0^2) cosh^2 k_0 h = -k_0^2.
 
-:func:`far_blocks` gives the one-point (panel centre) S and K of pairs of panels at least
-``near_distance`` apart, the way Capytaine integrates a far pair (its own error there is about
-1e-3 of an entry: the tabulation; tests/bem/test_green_series.py): S_ij = -A_j G(x_i, xi_j) / (4 pi)
-and K_ij the derivative of that along the normal of panel j (double layer, the direct method) or of
-panel i (its adjoint, the indirect method). The radial functions are tabulated once per frequency
-on a uniform grid and interpolated with four-point Lagrange polynomials.
+:func:`far_blocks` gives the one-point (panel centre) S and K of the pairs of panels that the
+caller does not mark near (:mod:`offload.bem.near_far`), the way Capytaine integrates the wave
+term of a pair (its own error on far pairs is about 1e-3 of an entry, tests/bem/test_green_series.py):
+S_ij = -A_j G(x_i, xi_j) / (4 pi) and K_ij the derivative of that along the normal of panel j
+(double layer, the direct method) or of panel i (its adjoint, the indirect method), or the full
+gradient at x_i. The radial functions are tabulated once per call with scipy's Bessel functions on
+a uniform grid and interpolated with four-point Lagrange polynomials; the kernel is compiled by
+numba and runs on every core.
 """
 
 from __future__ import annotations
@@ -34,7 +36,9 @@ from scipy import special
 
 #: Evanescent terms are kept while exp(-k_n R) is above this (relative to the first term).
 SERIES_TOLERANCE = 1e-10
-#: Spacing of the radial tables [m]: the Lagrange error, (dR k)^4 / 43, is below 1e-8 at dR k = 0.05.
+#: Spacing of the radial tables [m]. Four-point Lagrange interpolation errs by up to (dR k)^4 / 43
+#: of a function varying like exp(i k R) or exp(-k R): 1e-8 at k = 0.5 1/m (the propagating k_0 is
+#: below 0.3 1/m up to 1.7 rad/s); steeper evanescent terms count only where exp(-k_n R) is small.
 TABLE_STEP = 0.05
 
 
