@@ -100,23 +100,19 @@ def test_doubly_symmetric_body_takes_the_general_path(barge, method):
 def test_refined_solve_equals_the_double_precision_solve():
     """Single-precision LU with refinement against the double-precision solve: 1e-11 relative on a
     well-conditioned matrix (cond ~ 10, as second-kind BEM systems: 2-3 steps to the 1e-12
-    residual), a block-circulant one, and on one too badly conditioned for single precision
-    (cond ~ 1e9: it falls back to the double-precision LU, exactly)."""
-    from capytaine.tools.block_circulant_matrices import BlockCirculantMatrix, lu_decompose
+    residual), and on one too badly conditioned for single precision (cond ~ 1e9: it falls back
+    to the double-precision LU, exactly)."""
+    from capytaine.tools.block_circulant_matrices import lu_decompose
 
     from offload.bem.batched import lu_solve, refined_solve
 
     rng = np.random.default_rng(2)
     n = 200
-
-    def matrix(scale=0.3):
-        m = (rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n))) * scale / np.sqrt(n)
-        return m + 0.5 * np.eye(n)
-
+    good = (rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n))) * 0.3 / np.sqrt(n) + 0.5 * np.eye(n)
     u, _ = np.linalg.qr(rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n)))
     bad = u @ np.diag(np.logspace(0, -9, n)) @ u.conj().T
-    for a in (matrix(), BlockCirculantMatrix(np.array([matrix(), matrix(0.1)])), bad):
-        b = rng.normal(size=(a.shape[0], 7)) + 1j * rng.normal(size=(a.shape[0], 7))
+    for a in (good, bad):
+        b = rng.normal(size=(n, 7)) + 1j * rng.normal(size=(n, 7))
         ref = lu_solve(lu_decompose(a), b)
         got = refined_solve(a, b)
         if a is bad:

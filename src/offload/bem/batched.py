@@ -70,33 +70,21 @@ REFINEMENT_TOLERANCE = 1e-12
 REFINEMENT_STEPS = 6
 
 
-def _single(a):
-    """``a`` in single precision (ndarray or ``BlockCirculantMatrix``), or None if not one of those."""
-    if isinstance(a, np.ndarray):
-        return a.astype(np.complex64)
-    if isinstance(a, BlockCirculantMatrix) and a.ndim == 2:
-        return BlockCirculantMatrix(np.asarray(a.blocks).astype(np.complex64))
-    return None
-
-
-def refined_solve(a, b: np.ndarray) -> np.ndarray:
-    """Solve ``a x = b`` (b: (n, m)) by a single-precision LU and iterative refinement in double
-    precision (Wilkinson 1963; Moler 1967, J. ACM 14: each step solves for the double-precision
-    residual b - a x with the single-precision factors, and gains about log10(1 / (cond(a) 6e-8))
-    digits): single precision halves the factorisation's time, the dominant dense cost of a
-    multi-body frequency at N ~ 7,000. Stops when every column's residual is below
-    ``REFINEMENT_TOLERANCE`` of its right-hand side; if that is not reached in
-    ``REFINEMENT_STEPS`` steps (a badly conditioned matrix), solves with the double-precision LU.
-    ``a`` is a Capytaine influence matrix (ndarray or 2-D ``BlockCirculantMatrix``; other
-    structures go to the double-precision LU)."""
-    single = _single(a)
-    if single is None:
-        return lu_solve(lu_decompose(a), b)
-    lu = lu_decompose(single, overwrite_a=True)
+def refined_solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Solve the dense system ``a x = b`` (b: (n, m)) by a single-precision LU and iterative
+    refinement in double precision (Wilkinson 1963; Moler 1967, J. ACM 14: each step solves for
+    the double-precision residual b - a x with the single-precision factors and gains about
+    log10(1 / (cond(a) 6e-8)) digits): the factorisation in half the time. Stops when every
+    column's residual is below ``REFINEMENT_TOLERANCE`` of its right-hand side; if that is not
+    reached in ``REFINEMENT_STEPS`` steps (a badly conditioned matrix), solves with the
+    double-precision LU. Used for the side by side's dense system (N ~ 7,000 at standard,
+    docs/bem-levers.md (f)); the block-circulant pairs keep the double-precision LU, where the
+    refinement's products cost what single precision saves."""
+    lu = lu_decompose(a.astype(np.complex64), overwrite_a=True)
     x = lu_solve(lu, b.astype(np.complex64)).astype(np.result_type(b.dtype, np.complex128))
     bound = REFINEMENT_TOLERANCE * np.linalg.norm(b, axis=0)
     for _ in range(REFINEMENT_STEPS):
-        r = b - matmul(a, x)
+        r = b - a @ x
         if np.all(np.linalg.norm(r, axis=0) <= bound):
             return x
         x += lu_solve(lu, r.astype(np.complex64))

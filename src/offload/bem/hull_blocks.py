@@ -237,8 +237,9 @@ def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, f
 
 class HullBlockEngine(cpt.DefaultMatrixEngine):
     """Capytaine's matrix engine with the influence matrices of the system of ``bodies`` assembled by
-    :func:`system_matrices` (self blocks from ``store``); any other pair of meshes (flow at points,
-    a tank) goes to Capytaine's own engine. Solves match Capytaine's to round-off."""
+    :func:`system_matrices` (self blocks from ``store``; far pairs by the series unless
+    ``far_series`` is False, and then solves match Capytaine's to round-off); any other pair of
+    meshes (flow at points, a tank) goes to Capytaine's own engine."""
 
     def __init__(self, bodies: list[BEMBody], system, store: HullBlocks | None = None, *, green_function=None,
                  far_series: bool = True):

@@ -3,8 +3,9 @@ Capytaine (issue 10).
 
 The blocks between the hulls of a multi-body system were most of its Green-function work (the
 standard MPLS20 transfer frequency: 73 of 140 s, docs/bem-levers.md (c)), and nearly all of their
-panel pairs are far apart, as are most pairs of a long hull with itself: the series of :mod:`offload.bem.green_series` evaluates such a pair in a
-few tens of nanoseconds, Capytaine's finite-depth Delhommeau function in microseconds. A pair is
+panel pairs are far apart, as are 93 % of the pairs of a 280-360 m hull with itself: the series of
+:mod:`offload.bem.green_series` evaluates such a pair in a few tens of nanoseconds, Capytaine's
+finite-depth Delhommeau function in microseconds. A pair is
 *near* when its centres are less than ``NEAR_FACTOR`` times the sum of the two panels' radii apart
 (or less than ``NEAR_MINIMUM``): there one-point quadrature is not enough and Capytaine integrates
 (exactly, for the Rankine parts). Near pairs are evaluated by Capytaine on the sub-blocks that hold

@@ -207,8 +207,8 @@ def _reflection(mesh, mask: np.ndarray) -> np.ndarray | None:
 def flow_operators(solver, result) -> FlowOperators:
     """Build the :class:`FlowOperators` of ``result``'s body at its frequency and water depth with
     ``solver``'s Green function: its gradient (as Capytaine's ``build_fullK_matrix``, with the far
-    pairs by the series, :func:`offload.bem.near_far.influence_block`) with rows on the hull panels only (the lid's rows are never used), and of
-    the first half only for a y = 0 symmetric mesh whose mirrored half is exact (:func:`_reflection`;
+    pairs by the series, :func:`offload.bem.near_far.influence_block`) with rows on the hull panels
+    only (the lid's rows are never used), and of the first half only for a y = 0 symmetric mesh whose mirrored half is exact (:func:`_reflection`;
     the second half's by the reflection in :meth:`FlowOperators.flow`, about 5x faster on the
     standard FLNG, docs/bem-levers.md (d)), and its potential at the distinct Simpson points of the
     waterline edges of those panels; columns on the hull and the lid, where the sources live.
@@ -227,9 +227,9 @@ def flow_operators(solver, result) -> FlowOperators:
     distinct, index = np.unique(_simpson_points(s, e), axis=0, return_inverse=True)
     gf = dict(free_surface=result.free_surface, water_depth=result.water_depth,
               wavenumber=result.encounter_wavenumber)
-    # Capytaine fills a Fortran-ordered (3, n, m) array: as a (3 n, m) matrix it is the same memory,
-    # one product per flow (each component of the 3-D array is a strided view, which numpy
-    # multiplies 12x slower: measured at standard, 1,624 x 2,608)
+    # the (3, n, m) gradient as one (3 n, m) matrix, row 3 i + k (Fortran order): one product per
+    # flow (each component of the 3-D array as a strided view multiplies 12x slower: measured at
+    # standard, 1,624 x 2,608)
     gradient = influence_block(solver.engine.green_function, rows, sources, dict(gf, adjoint_double_layer=True),
                                diagonal=True, early_dot_product=False)[1]
     gradient = gradient.reshape((3 * gradient.shape[1], gradient.shape[2]), order="F")
