@@ -21,8 +21,10 @@ with the BEM tank added mass and the mesh tank restoring. Two naive baselines, b
   symmetry for the tanks (quarter mesh, ``symmetric=True``), i.e. a user who already pulls one of
   our levers.
 
-Symmetry changes nothing but round-off: the benchmark prints the naive exteriors' coefficients
-against ours (< 1e-8 expected) and the two baselines' relative-motion RAOs against each other.
+Symmetry changes nothing but round-off; our exterior takes its far panel pairs from the
+eigenfunction series (docs/bem-levers.md (e)), Capytaine's own solve_all does not: the benchmark
+prints the naive exteriors' coefficients against ours (a few 1e-3 of each coefficient's largest
+on these coarse meshes) and the two baselines' relative-motion RAOs against each other.
 
 Equal accuracy. The tank BEM converges slowly with its panel size h (observed orders 1-2: the
 RAO difference to ours goes as h^1.2, benchmarks/README.md). ``TANK_PANEL`` is the coarsest size of the measured sequence at
@@ -399,7 +401,8 @@ def bench_study(quick: bool = False) -> dict:
                                              naive_bem, naive_fe, exterior_difference(motions, ext))
     d_sym, _ = _rel_diff(rel[True], rel[False])
     print(f"the two naive baselines' relative-motion RAOs differ by {d_sym:.1e} (the same panels solved with and "
-          f"without Capytaine's symmetries: their exteriors agree with ours to round-off, printed above, so this is "
+          f"without Capytaine's symmetries: their exteriors differ from ours by the same amounts, printed above "
+          f"(ours takes the far panel pairs from the eigenfunction series, docs/bem-levers.md (e)), so this is "
           f"their tank BEM, Capytaine's merged full tank mesh against the quarter mesh)")
     naive = results[False]
     return dict(ratio=naive["ratio"], ratio_extrapolated=naive["ratio_extrapolated"], diff=naive["diff"],
