@@ -13,8 +13,10 @@ field of both headings is computed twice, one after the other in this run:
   distinct waterline point of the first half once), shared by both headings.
 
 Prints the panels, the times, their ratio, and the largest difference of the drift between the two
-(forces relative to |F|, the yaw moment to |F| L with L the hull's length; the same integrals, so
-round-off). Motion amplitudes 0.1 m/m or rad/m in every dof
+(forces relative to |F|, the yaw moment to |F| L with L the hull's length). The former way
+evaluates every pair with Capytaine; ``flow_operators`` takes the far pairs from the eigenfunction
+series (docs/bem-levers.md (e)), so the difference is Capytaine's error on far pairs (about 1e-3
+of an entry), no longer round-off; the ratio includes that lever too. Motion amplitudes 0.1 m/m or rad/m in every dof
 (neither the time nor the equality depends on them).
 
 Run: ``python -m benchmarks --only drift`` or ``python benchmarks/bench_drift.py [--quick]``.

@@ -108,8 +108,7 @@ def _solve_frequency(gf, system, hulls: HullSystem | None, blocks: HullBlocks | 
     if hulls is not None:
         s_bb, d_bb = (np.asarray(m) for m in system_matrices(gf, hulls, blocks, **gfp, adjoint_double_layer=False))
     else:
-        s_bb, d_bb = gf.evaluate(body_mesh, body_mesh, **gfp, adjoint_double_layer=False,
-                                 diagonal_term_in_double_layer=True)
+        s_bb, d_bb = influence_block(gf, body_mesh, body_mesh, dict(gfp, adjoint_double_layer=False), diagonal=True)
     # the lid's blocks with the far pairs by the series, as the hulls' (offload.bem.near_far)
     s_lb, d_lb = influence_block(gf, lid, body_mesh, dict(gfp, adjoint_double_layer=False))
     s_bl, _ = influence_block(gf, body_mesh, lid, dict(gfp, adjoint_double_layer=False))

@@ -28,9 +28,8 @@ by the damping-lid solver of side-by-side studies (:mod:`offload.bem.damping_lid
 
 from __future__ import annotations
 
-import functools
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, partial
 
 import capytaine as cpt
 import numpy as np
@@ -196,7 +195,7 @@ def system_matrices(gf, hulls: HullSystem, store: HullBlocks | None = None, *, f
     gf_params = dict(free_surface=free_surface, water_depth=water_depth, wavenumber=wavenumber,
                      adjoint_double_layer=adjoint_double_layer)
     params = (free_surface, water_depth, wavenumber, adjoint_double_layer, str(gf), far_series)
-    evaluate = functools.partial(influence_block if far_series else _evaluate, gf)
+    evaluate = partial(influence_block if far_series else _evaluate, gf)
     symmetric, parts = hulls.symmetric, hulls.parts
     if len(parts) == 1 and (symmetric or not _symmetric(parts[0].own.mesh)):
         # one hull solved as it is stored: its self block is the matrix (no copy: half the memory)
