@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from offload.conventions import G_DEFAULT
 from offload.errors import InputError
 from offload.geometry.tanks import CuboidTank, PrismaticTank, SphericalTank
 from offload.sloshing.analytic import (rectangular_natural_frequency, rectangular_sway_added_mass,
@@ -259,3 +260,29 @@ def test_bad_input():
         hyd.restoring(RHO, split="other")
     with pytest.raises(InputError, match="resolution"):
         solve_tank(PRISM, 7.83, resolution="ultra")
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.01, 0.6])
+@pytest.mark.parametrize("tank", [PRISM, SphericalTank(19.0)], ids=["prism", "sphere"])
+def test_modal_sum_series_equals_the_plain_sum(tank, zeta):
+    # modal_sum sums the modes above 2 x the highest frequency by a power series; against the
+    # plain sum over every mode: round-off (measured <= 1.1e-15 on the mpls20 tank), hence 1e-13
+    from offload.sloshing.hydrodynamics import FAR_FACTOR, modal_sum
+
+    hyd = solve_tank(tank, 0.4 * tank.height, resolution="coarse")
+    lam, G = hyd.eigenvalues, hyd.participation
+    w = np.concatenate([[0.0], np.linspace(0.05, 1.6, 997), [hyd.modes[1].omega * 1.001]])
+    assert (np.sqrt(G_DEFAULT * lam) > FAR_FACTOR * w.max()).sum() > 60  # more than its terms: the series path is taken
+    den = lam[None] - (w**2 / G_DEFAULT)[:, None] - 2j * zeta * np.sqrt(lam / G_DEFAULT)[None] * w[:, None]
+    keep = lam > 0  # the uniform rise is infinite at omega = 0
+    plain = (1.0 / den[:, keep]) @ np.einsum("ni,nj->nij", G[keep], G[keep]).reshape(-1, 36)
+    fast = modal_sum(w, lam[keep], G[keep], zeta)
+    assert np.abs(fast - plain).max() < 1e-13 * np.abs(plain).max()
+    assert np.isrealobj(fast) == (zeta == 0.0)
+    # the public path: local_added_mass in both splits
+    for split in ("wamit", "physics"):
+        ww = w[1:] if split == "wamit" else w
+        ref = hyd.static[None] + (hyd.modal_weights(ww, zeta)[:, keep | (split == "wamit")]
+                                  @ np.einsum("ni,nj->nij", *(2 * [G[keep | (split == "wamit")]])).reshape(-1, 36)
+                                  ).reshape(-1, 6, 6)
+        assert np.abs(hyd.local_added_mass(ww, split, zeta) - ref).max() < 1e-13 * np.abs(ref).max()

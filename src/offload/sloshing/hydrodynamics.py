@@ -270,11 +270,10 @@ class TankHydrodynamics:
         """
         _split(split)
         w = _omega(omega, allow_zero=(split == "physics"))
+        zeta = require_range("damping_ratio", damping_ratio, 0.0, 1.0, high_inclusive=False)
         keep = ~self._zero_mode() if split == "physics" else np.ones(self.eigenvalues.size, bool)
-        G = self.participation[keep]
-        wgt = self.modal_weights(w, damping_ratio)[:, keep]
-        # sum_n wgt_n G_n G_n^T as one matrix product (BLAS): the output grids hold thousands of frequencies
-        return self.static[None] + (wgt @ np.einsum("ni,nj->nij", G, G).reshape(G.shape[0], 36)).reshape(w.size, 6, 6)
+        return self.static[None] + modal_sum(w, self.eigenvalues[keep], self.participation[keep], zeta,
+                                             self.g).reshape(w.size, 6, 6)
 
     def placed_added_mass(self, omega, local: np.ndarray, density: float, position=(0.0, 0.0, 0.0),
                           split: str = "wamit") -> np.ndarray:
@@ -758,6 +757,81 @@ def _position(position) -> np.ndarray:
 
 def _density(density: float) -> float:
     return require_range("density", density, 0.0, None, low_inclusive=False)
+
+
+#: A mode whose largest participation is below this fraction of the tank's largest is uncoupled (an
+#: even mode, nonzero by round-off only: its G G^T is 1e-32 of the sum's).
+UNCOUPLED = 1e-12
+#: Modes above this multiple of the highest frequency asked for are summed by a power series (modal_sum).
+FAR_FACTOR = 2.0
+
+
+def modal_sum(omega: np.ndarray, eigenvalues: np.ndarray, participation: np.ndarray, damping_ratio: float = 0.0,
+              g: float = G_DEFAULT) -> np.ndarray:
+    """Return sum_n G_ni G_nj / (lambda_n - omega^2/g - 2 i zeta sqrt(lambda_n/g) omega), (n_omega, 36) [m^3 .. m^5].
+
+    The modal sum of the tank added mass (module docstring; Faltinsen & Timokha 2009, ch. 6, for
+    the damping), to round-off, at a cost that does not grow with the thousands of high modes a
+    finite-element tank carries. Modes with omega_n = sqrt(g lambda_n) up to ``FAR_FACTOR`` times
+    the highest frequency are summed term by term. For the others, with t = omega / omega_n
+    <= 1 / FAR_FACTOR, each weight is (1 / lambda_n) / (1 - 2 i zeta t - t^2) = (1 / lambda_n) sum_p c_p t^p,
+    where c_0 = 1, c_1 = 2 i zeta, c_p = 2 i zeta c_{p-1} + c_{p-2} (the generating function of
+    1 / (1 - 2 i zeta t - t^2), whose poles lie on |t| = 1 for zeta < 1, so |c_p| <= 1 / sqrt(1 - zeta^2));
+    the series is cut where its remainder is below 1e-17 of the term, so those modes enter through the
+    frequency-independent sums S_p = sum_n G_n G_n^T / lambda_n (omega_c / omega_n)^p. Uncoupled modes
+    (largest participation below ``UNCOUPLED`` of the largest) are left out. An undamped mode at
+    exactly its frequency gives an infinite entry, as the plain sum.
+
+    Parameters
+    ----------
+    omega : np.ndarray
+        Frequencies [rad/s], >= 0.
+    eigenvalues : np.ndarray
+        lambda_n = omega_n^2 / g [1/m], >= 0 (0: the uniform rise, summed exactly).
+    participation : np.ndarray
+        G (n_modes, 6) [m^2 .. m^3].
+    damping_ratio : float, optional
+        Modal damping ratio zeta in [0, 1).
+    g : float, optional
+        Gravity [m/s^2].
+
+    Returns
+    -------
+    np.ndarray
+        (n_omega, 36): the 6 x 6 sums, row-major; real for zeta = 0, else complex.
+    """
+    w = np.asarray(omega, dtype=float)
+    lam = np.asarray(eigenvalues, dtype=float)
+    G = np.asarray(participation, dtype=float)
+    zeta = float(damping_ratio)
+    size = np.abs(G).max(axis=1) if G.size else np.zeros(0)
+    coupled = size > UNCOUPLED * (size.max() if size.size else 0.0)
+    lam, G = lam[coupled], G[coupled]
+    gg = np.einsum("ni,nj->nij", G, G).reshape(len(G), 36)
+    w_n = np.sqrt(g * lam)
+    w_c = FAR_FACTOR * (w.max() if w.size else 0.0)
+    # the series' remainder t^(P+1) |c_p| / (1 - t) <= 2^-(P+1) 2 / sqrt(1 - zeta^2) (t <= 1/2)
+    terms = int(np.ceil(np.log2(2e17 / np.sqrt(1.0 - zeta**2)) - 1))
+    far = w_n > w_c if w_c > 0.0 else np.zeros(lam.size, bool)
+    if far.sum() <= terms:  # fewer modes than terms: nothing to gain
+        far[:] = False
+    near = ~far
+    den = lam[near][None, :] - (w**2 / g)[:, None]
+    if zeta > 0.0:
+        den = den - 2j * zeta * (w_n[near] / g)[None, :] * w[:, None]
+    with np.errstate(divide="ignore"):
+        out = (1.0 / den) @ gg[near]
+    if far.any():
+        c = np.zeros(terms + 1, complex if zeta > 0.0 else float)
+        c[0] = 1.0
+        c[1] = 2j * zeta if zeta > 0.0 else 0.0
+        for p in range(2, terms + 1):
+            c[p] = (2j * zeta * c[p - 1] if zeta > 0.0 else 0.0) + c[p - 2]
+        ratio = w_c / w_n[far]  # < 1
+        s_p = (ratio[None, :] ** np.arange(terms + 1)[:, None] / lam[far][None, :]) @ gg[far]  # (P + 1, 36)
+        t = w / w_c
+        out = out + (c[None, :] * t[:, None] ** np.arange(terms + 1)[None, :]) @ s_p
+    return out
 
 
 def _split(split: str) -> str:
