@@ -46,7 +46,7 @@ from offload.bem.bodies import BEMBody, mesh_fingerprint
 from offload.bem.cache import FrequencyCache, content_hash, default_cache_dir
 from offload.bem.hull_blocks import HullBlocks, HullSystem, assembles, hull_system, system_matrices
 from offload.bem.batched import refined_solve
-from offload.bem.near_far import influence_block
+from offload.bem.near_far import Panels, influence_block
 from offload.bem.solve import check_frequencies, check_headings, exterior_key, frequency_problems
 from offload.bem.solve import green_function as project_green_function
 from offload.bem.sweep import FrequencyTask, Sweep, solve_frequencies
@@ -102,11 +102,15 @@ def _check_points(field_points) -> np.ndarray | None:
 
 
 def _solve_frequency(gf, system, hulls: HullSystem | None, blocks: HullBlocks | None, env: Environment, omega: float,
-                     headings: np.ndarray, lid: cpt.Mesh, kappa: complex, points: np.ndarray | None,
-                     keep_potentials: bool) -> xr.Dataset:
-    """Assemble and solve the lid-augmented direct boundary integral equation at one frequency."""
+                     headings: np.ndarray, lid, kappa: complex, points: np.ndarray | None,
+                     keep_potentials: bool, body_mesh) -> xr.Dataset:
+    """Assemble and solve the lid-augmented direct boundary integral equation at one frequency.
+
+    ``body_mesh``: the system's hull and interior-lid panels merged (or their :class:`Panels`),
+    ``lid`` the damping lid's (built once per sweep: Capytaine computes a new mesh's geometry in
+    Python, 2.6 s per frequency for the standard side by side).
+    """
     problems = frequency_problems(system, env, omega, headings)
-    body_mesh = system.mesh_including_lid.merged()
     gfp = dict(free_surface=0.0, water_depth=env.capytaine_depth, wavenumber=problems[0].wavenumber)
     nb, nl = body_mesh.nb_faces, lid.nb_faces
 
@@ -221,7 +225,22 @@ class LidTask(FrequencyTask):
     def __call__(self, omega: float, kappa: complex) -> xr.Dataset:
         """Solve frequency ``omega`` [rad/s] with lid coefficient ``kappa`` [1/m]; return its dataset."""
         return _solve_frequency(self.gf, self.system, self.hulls, self.blocks, self.env, omega, self.headings,
-                                self.lid, kappa, self.points, self.keep_potentials)
+                                self.lid_panels, kappa, self.points, self.keep_potentials, self.body_panels)
+
+    @cached_property
+    def body_mesh(self) -> cpt.Mesh:
+        """The system's hull and interior-lid panels as one mesh (Capytaine's merged order)."""
+        return self.system.mesh_including_lid.merged()
+
+    @cached_property
+    def body_panels(self) -> Panels:
+        """:attr:`body_mesh`'s panels, their geometry computed once."""
+        return Panels.of(self.body_mesh)
+
+    @cached_property
+    def lid_panels(self) -> Panels:
+        """The damping lid's panels, their geometry computed once."""
+        return Panels.of(self.lid)
 
     @cached_property
     def hulls(self) -> HullSystem | None:
@@ -237,7 +256,7 @@ class LidTask(FrequencyTask):
                               lid_panel_y=("lid_panel", lid.faces_centers[:, 1]),
                               lid_panel_area=("lid_panel", lid.faces_areas))
         if self.keep_potentials:
-            body_mesh = self.system.mesh_including_lid.merged()
+            body_mesh = self.body_mesh
             ds = ds.assign_coords(
                 body_panel_center=(("body_panel", "xyz"), body_mesh.faces_centers),
                 body_panel_normal=(("body_panel", "xyz"), body_mesh.faces_normals),
