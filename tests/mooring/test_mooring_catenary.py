@@ -12,7 +12,7 @@ import pytest
 from scipy import integrate, optimize
 
 from offload.errors import InputError
-from offload.mooring.catenary import (finite_difference_stiffness, forward_map, solve_catenary,
+from offload.mooring.catenary import (_TOL, _newton_step, finite_difference_stiffness, forward_map, solve_catenary,
                                       solve_for_pretension)
 from offload.mooring.line import MooringLine, Segment, mpls20_line
 
@@ -178,3 +178,66 @@ def test_bad_inputs_name_the_field():
         solve_for_pretension(mpls20_line(), 121.0, 5.0e4)
     with pytest.raises(InputError, match="height"):
         solve_catenary(mpls20_line(), 1000.0, -3.0)
+
+
+@pytest.mark.parametrize("friction, pretension, regime", [
+    (0.0, 2.14e6, "touchdown on segment 1"),
+    (0.0, 0.87e6, "touchdown on segment 2, the 1-2 junction on the bed"),
+    (0.3, 1.72e6, "friction, tension left at the anchor"),
+    (0.1, 0.87e6, "friction on two laid segments"),
+    (5.0, 0.87e6, "friction taking up the whole tension on the bed"),
+])
+def test_forward_map_jacobian_matches_differences_in_every_regime(friction, pretension, regime):
+    """The closed-form Jacobian d(X, Z)/d(H, V_F) against central differences of the map itself, on
+    the MPLS20 line in each sea-bed regime (the Newton steps and the stiffness rest on it). Steps of
+    1e-5 of the tension stay inside the regime (no touchdown segment or friction branch crossed);
+    their truncation error (h^2 f'''/6) is below 1e-9 of the column, so 1e-7 is the bound."""
+    line = mpls20_line(friction)
+    sol = solve_for_pretension(line, 121.0, pretension)
+    x = np.array([sol.H, sol.V_fairlead])
+    fw = forward_map(line, *x)
+    if friction == 5.0:
+        assert fw.anchor_H == 0.0  # the branch where friction exhausts the tension
+    elif friction > 0.0:
+        assert 0.0 < fw.anchor_H < sol.H
+    for j in range(2):
+        h = np.zeros(2)
+        h[j] = 1e-5 * x[j]
+        p, m = forward_map(line, *(x + h)), forward_map(line, *(x - h))
+        assert p.touchdown_segment == m.touchdown_segment == fw.touchdown_segment
+        fd = np.array([p.X - m.X, p.Z - m.Z]) / (2 * h[j])
+        np.testing.assert_allclose(fw.jac[:, j], fd, rtol=0, atol=1e-7 * np.abs(fd).max(), err_msg=regime)
+
+
+@pytest.mark.parametrize("pretension", [0.87e6, 1.72e6, 2.96e6])
+@pytest.mark.parametrize("moved", [(0.5, 0.0), (-3.0, 0.2), (10.0, -1.0)])
+def test_warm_started_solve_equals_the_cold_one(pretension, moved):
+    """A line started from the tensions of a nearby fairlead position (the turret's and the mean
+    position's warm start) lands on the cold start's solution: both stop within _TOL * scale of the
+    fairlead position, so their tensions differ by at most |K| 2 _TOL scale (K the line's stiffness),
+    here below 4e-10 of H (the bound is asserted too: it is what lets the warm start keep the results
+    within 1e-8); started at the solution itself it returns the same numbers."""
+    line = mpls20_line()
+    ref = solve_for_pretension(line, 121.0, pretension)
+    near = solve_catenary(line, ref.span + moved[0], 121.0 + moved[1])
+    cold = solve_catenary(line, ref.span, 121.0)
+    warm = solve_catenary(line, ref.span, 121.0, initial=(near.H, near.V_fairlead))
+    bound = 2 * _TOL * max(ref.span, 121.0) * np.abs(cold.stiffness).max()
+    assert bound < 4e-10 * cold.H
+    assert abs(warm.H - cold.H) <= bound and abs(warm.V_fairlead - cold.V_fairlead) <= bound
+    np.testing.assert_allclose(warm.stiffness, cold.stiffness, rtol=1e-8)
+    same = solve_catenary(line, ref.span, 121.0, initial=(cold.H, cold.V_fairlead))
+    assert (same.H, same.V_fairlead) == (cold.H, cold.V_fairlead)
+
+
+def test_newton_step_is_the_linear_solve():
+    """The 2x2 elimination with partial pivoting of the Newton step against numpy's LU solve (both
+    backward stable on these well-conditioned matrices: 1e-12), rows swapped or not; a singular
+    Jacobian gives None (the solver then takes a gradient step)."""
+    rng = np.random.default_rng(7)
+    for _ in range(200):
+        J = rng.normal(size=(2, 2)) * [[1e-4, 1e-5], [1e-5, 1e-4]]
+        r = rng.normal(size=2)
+        np.testing.assert_allclose(_newton_step(*J.ravel(), *r), -np.linalg.solve(J, r), rtol=1e-12 * np.linalg.cond(J))
+    assert _newton_step(1.0, 2.0, 2.0, 4.0, 1.0, 1.0) is None
+    assert _newton_step(0.0, 1.0, 0.0, 3.0, 1.0, 1.0) is None

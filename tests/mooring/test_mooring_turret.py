@@ -154,3 +154,17 @@ def test_cli_mooring_json_has_the_6x6():
     assert K.shape == (6, 6)
     np.testing.assert_allclose(K, linear_stiffness_matrix(mpls20_turret(2.0e6)), rtol=1e-9)
     assert K[0, 0] == pytest.approx(1.03e6, rel=5e-3)
+
+
+def test_turret_state_started_from_a_nearby_state_equals_the_cold_one():
+    """Every line started from a nearby displacement's tensions (as the mean position's iteration
+    does) gives the cold start's load to 1e-9 of its largest component (each line within |K| 2 _TOL
+    scale, below 4e-10 of its tension: tests/mooring/test_mooring_catenary.py); from the state at
+    the same displacement the load is the same numbers."""
+    t = mpls20_turret(1.72e6)
+    q = np.array([-3.0, 1.5, -0.2, 0.01, -0.004, 0.03])
+    near = turret_state(t, q + [0.4, -0.3, 0.05, -0.002, 0.001, -0.01])
+    cold = turret_state(t, q)
+    warm = turret_state(t, q, initial=near)
+    np.testing.assert_allclose(warm.load, cold.load, rtol=0, atol=1e-9 * np.abs(cold.load).max())
+    assert np.array_equal(turret_state(t, q, initial=cold).load, cold.load)

@@ -69,3 +69,28 @@ def test_a_load_that_slackens_the_hawser_is_refused():
                      0.0, stiffness=1e6)
     with pytest.raises(InputError, match="no static equilibrium"):
         static_equilibrium(BODIES, POS, {"a": HULL, "b": HULL}, [h, tie], {"b": [5.0e5, 0, 0, 0, 0, 0]})
+
+
+def test_warm_started_equilibrium_balances_the_cold_loads():
+    """The Newton iteration starts each turret evaluation from the previous one's tensions; the mean
+    position it returns balances the loads evaluated afresh (every catenary started cold, the
+    hawser's law, the hulls' restoring) to the iteration's own tolerance: 1e-9 of the largest load,
+    plus 1e-9 for the warm and cold solves' difference (at most 4e-10 of a line's tension,
+    tests/mooring/test_mooring_catenary.py)."""
+    from offload.motions.connections import arranged_length, element_loads, law_for
+    from offload.mooring.turret import turret_state
+
+    turret = mpls20_turret(1.72e6)
+    h = Connection("hawser", "hawser", (Attachment("a", (-180.0, 0.0, 10.0)), Attachment("b", (60.0, 0.0, 10.0))),
+                   7.0e5, stiffness=2.0e5)
+    hulls = {"a": np.diag([0.0, 0.0, 2.4e8, 4.0e10, 3.0e13, 0.0]), "b": np.diag([0.0, 0.0, 1.1e8, 1.0e10, 6.0e12, 0.0])}
+    pos = {"a": (0.0, 0.0, 0.0), "b": (-300.0, 0.0, 0.0)}
+    loads = {"a": [-4.0e5, 3.0e4, 0, 0, 0, 2.0e6], "b": [-2.0e5, -1.0e4, 0, 0, 0, 0]}
+    eq = static_equilibrium(BODIES, pos, hulls, [h], loads, turret=TurretOn("a", turret))
+    assert eq.iterations > 1 and abs(eq.offsets[1]) > 1e-3  # the fairleads moved in the iteration
+    q = eq.offsets
+    r = np.concatenate([loads["a"], loads["b"]]) - np.concatenate([hulls["a"] @ q[:6], hulls["b"] @ q[6:]])
+    r += element_loads(h, law_for(h, arranged_length(h, pos)), BODIES, pos, q)[0]
+    r[:6] += turret_state(turret, q[:6]).load - turret_state(turret).load
+    scale = max(np.abs(np.concatenate([loads["a"], loads["b"]])).max(), h.mean_force)
+    assert np.abs(r).max() <= 2e-9 * scale

@@ -22,6 +22,7 @@ tensions for a fairlead position; the inverse Jacobian is the analytic in-plane 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -70,19 +71,21 @@ class CatenarySolution:
         return line_shape(self.line, self.H, self.V_fairlead, points_per_segment)
 
 
-def _suspended_piece(H: float, Va: float, Vb: float, w: float, EA: float):
-    """(dx, dz) of a suspended piece and their gradients w.r.t. (H, Va, Vb) (Irvine's closed forms)."""
-    sa, sb = np.hypot(H, Va), np.hypot(H, Vb)
-    dx = H * (Vb - Va) / (w * EA) + (H / w) * (np.arcsinh(Vb / H) - np.arcsinh(Va / H))
-    dz = (Vb**2 - Va**2) / (2 * w * EA) + (sb - sa) / w
-    ddx = np.array([(Vb - Va) / (w * EA) + (np.arcsinh(Vb / H) - np.arcsinh(Va / H)) / w
-                    - (Vb / sb - Va / sa) / w,
-                    -H / (w * EA) - H / (w * sa),
-                    H / (w * EA) + H / (w * sb)])
-    ddz = np.array([(H / w) * (1.0 / sb - 1.0 / sa),
-                    -Va / (w * EA) - Va / (w * sa),
-                    Vb / (w * EA) + Vb / (w * sb)])
-    return dx, dz, ddx, ddz
+def _suspended_piece(H: float, Va: float, Vb: float, w: float, EA: float
+                     ) -> tuple[float, float, float, float, float, float, float, float]:
+    """(dx, dz) of a suspended piece and their gradients w.r.t. (H, Va, Vb) (Irvine's closed forms).
+
+    Returns dx, dz, d dx/dH, d dx/dVa, d dx/dVb, d dz/dH, d dz/dVa, d dz/dVb on Python floats (a
+    numpy array per gradient cost more than the formulas themselves).
+    """
+    sa, sb = math.hypot(H, Va), math.hypot(H, Vb)
+    wEA = w * EA
+    da = math.asinh(Vb / H) - math.asinh(Va / H)
+    dx = H * (Vb - Va) / wEA + (H / w) * da
+    dz = (Vb**2 - Va**2) / (2 * wEA) + (sb - sa) / w
+    return (dx, dz,
+            (Vb - Va) / wEA + da / w - (Vb / sb - Va / sa) / w, -H / wEA - H / (w * sa), H / wEA + H / (w * sb),
+            (H / w) * (1.0 / sb - 1.0 / sa), -Va / wEA - Va / (w * sa), Vb / wEA + Vb / (w * sb))
 
 
 @dataclass(frozen=True)
@@ -95,6 +98,66 @@ class _Forward:
     laid_length: float
     touchdown_x: float
     touchdown_segment: int | None
+
+
+def _forward_terms(line: MooringLine, H: float, V_fairlead: float) -> tuple:
+    """The forward map on Python floats: (X, Z, dX/dH, dX/dV, dZ/dH, dZ/dV, anchor_H, anchor_V,
+    laid length, touchdown x, touchdown segment); :func:`forward_map` for the meaning."""
+    segments = line.segment_constants
+    mu = line.seabed_friction
+    H, V_fairlead = float(H), float(V_fairlead)
+    X = Z = XH = XV = ZH = ZV = 0.0
+    td_seg: int | None = None
+    # (length, d length/dV_F, w, EA) near touchdown first; d length/dH is zero for every laid piece
+    laid: list[tuple[float, float, float, float]] = []
+    above = 0.0  # weight of the segments above segment i, summed from the fairlead down
+    V_top = V_bot = V_fairlead
+    for i in range(len(segments) - 1, -1, -1):
+        L, w, EA = segments[i]
+        V_top = V_fairlead - above
+        V_bot = V_top - w * L
+        above += w * L
+        if V_top <= 0.0:  # fully on the sea bed
+            laid.append((L, 0.0, w, EA))
+            continue
+        if V_bot >= 0.0:  # fully suspended
+            Va, dVa = V_bot, 1.0
+        else:  # touchdown on this segment: suspended length V_top/w from the top, the rest laid
+            td_seg = i + 1
+            Va, dVa = 0.0, 0.0
+            laid.append((L - V_top / w, -1.0 / w, w, EA))
+        dx, dz, dx_H, dx_Va, dx_Vb, dz_H, dz_Va, dz_Vb = _suspended_piece(H, Va, V_top, w, EA)
+        X += dx
+        Z += dz
+        XH += dx_H
+        XV += dx_Va * dVa + dx_Vb
+        ZH += dz_H
+        ZV += dz_Va * dVa + dz_Vb
+    # sea-bed part, marching from the touchdown point towards the anchor
+    T, TH, TV = H, 1.0, 0.0
+    laid_length = laid_x = 0.0
+    for length, glen, wi, EAi in laid:
+        laid_length += length
+        c = mu * wi
+        if c == 0.0 or T - c * length >= 0.0:
+            T_end = T - c * length
+            stretch = (T * length - 0.5 * c * length**2) / EAi
+            sH, sV = TH * length / EAi, (TV * length + T_end * glen) / EAi
+            TH_end, TV_end = TH, TV - c * glen
+        else:  # friction takes up the whole tension before the end of this piece
+            T_end = 0.0
+            stretch = T**2 / (2.0 * c * EAi)
+            sH, sV = T * TH / (c * EAi), T * TV / (c * EAi)
+            TH_end = TV_end = 0.0
+        laid_x += length + stretch
+        XH += sH
+        XV = XV + glen + sV  # the order of the array form: round-off identical
+        T, TH, TV = T_end, TH_end, TV_end
+    X += laid_x
+    # V_top, V_bot now hold the bottom segment's values
+    anchor_V = max(V_bot, 0.0) if td_seg is None and V_top > 0.0 else 0.0
+    anchor_H = T if laid else H
+    return X, Z, XH, XV, ZH, ZV, anchor_H, anchor_V, laid_length, laid_x if laid else 0.0, td_seg
 
 
 def forward_map(line: MooringLine, H: float, V_fairlead: float) -> _Forward:
@@ -115,59 +178,9 @@ def forward_map(line: MooringLine, H: float, V_fairlead: float) -> _Forward:
         (X, Z) [m] with the exact Jacobian d(X, Z)/d(H, V_F), anchor tensions [N] and
         sea-bed contact.
     """
-    L, w, EA = line.lengths, line.weights, line.stiffnesses
-    mu = line.seabed_friction
-    n = len(L)
-    weight_above = np.concatenate([np.cumsum((w * L)[::-1])[::-1][1:], [0.0]])  # weight of segments above i
-    V_top = V_fairlead - weight_above
-    V_bot = V_top - w * L
-    X = Z = 0.0
-    gX = np.zeros(2)
-    gZ = np.zeros(2)
-    td_seg: int | None = None
-    laid: list[tuple[float, np.ndarray, float, float]] = []  # (length, d length/d(H,V), w, EA) near TD first
-    for i in range(n - 1, -1, -1):
-        if V_top[i] <= 0.0:  # fully on the sea bed
-            laid.append((L[i], np.zeros(2), w[i], EA[i]))
-            continue
-        if V_bot[i] >= 0.0:  # fully suspended
-            Va, dVa = V_bot[i], np.array([0.0, 1.0])
-        else:  # touchdown on this segment: suspended length V_top/w from the top, the rest laid
-            td_seg = i + 1
-            Va, dVa = 0.0, np.zeros(2)
-            laid.append((L[i] - V_top[i] / w[i], np.array([0.0, -1.0 / w[i]]), w[i], EA[i]))
-        dx, dz, ddx, ddz = _suspended_piece(H, Va, V_top[i], w[i], EA[i])
-        X += dx
-        Z += dz
-        dVb = np.array([0.0, 1.0])
-        gX += ddx[0] * np.array([1.0, 0.0]) + ddx[1] * dVa + ddx[2] * dVb
-        gZ += ddz[0] * np.array([1.0, 0.0]) + ddz[1] * dVa + ddz[2] * dVb
-    # sea-bed part, marching from the touchdown point towards the anchor
-    T, gT = H, np.array([1.0, 0.0])
-    laid_length = 0.0
-    laid_x = 0.0
-    for length, glen, wi, EAi in laid:
-        laid_length += length
-        c = mu * wi
-        if c == 0.0 or T - c * length >= 0.0:
-            T_end = T - c * length
-            stretch = (T * length - 0.5 * c * length**2) / EAi
-            gstretch = (gT * length + T_end * glen) / EAi
-            gT_end = gT - c * glen
-        else:  # friction takes up the whole tension before the end of this piece
-            T_end = 0.0
-            stretch = T**2 / (2.0 * c * EAi)
-            gstretch = T * gT / (c * EAi)
-            gT_end = np.zeros(2)
-        laid_x += length + stretch
-        gX = gX + glen + gstretch
-        T, gT = T_end, gT_end
-    X += laid_x
-    anchor_V = max(V_bot[0], 0.0) if td_seg is None and V_top[0] > 0.0 else 0.0
-    anchor_H = T if laid else H
-    return _Forward(X=float(X), Z=float(Z), jac=np.array([gX, gZ]), anchor_H=float(anchor_H),
-                    anchor_V=float(anchor_V), laid_length=float(laid_length),
-                    touchdown_x=float(laid_x) if laid else 0.0, touchdown_segment=td_seg)
+    X, Z, XH, XV, ZH, ZV, anchor_H, anchor_V, laid_length, touchdown_x, td_seg = _forward_terms(line, H, V_fairlead)
+    return _Forward(X=X, Z=Z, jac=np.array([[XH, XV], [ZH, ZV]]), anchor_H=anchor_H, anchor_V=anchor_V,
+                    laid_length=laid_length, touchdown_x=touchdown_x, touchdown_segment=td_seg)
 
 
 def line_shape(line: MooringLine, H: float, V_fairlead: float, points_per_segment: int = 50
@@ -265,16 +278,60 @@ def _initial_guess(line: MooringLine, X: float, Z: float) -> tuple[float, float]
 
 
 def _check_geometry(line: MooringLine, span: float, height: float, max_strain: float) -> None:
-    if not np.isfinite(span) or span < 0.0:
+    if not math.isfinite(span) or span < 0.0:
         raise InputError("span", f"horizontal anchor-fairlead distance must be >= 0 m, got {span!r}")
-    if not np.isfinite(height) or height <= 0.0:
+    if not math.isfinite(height) or height <= 0.0:
         raise InputError("height", f"fairlead height above the anchor must be > 0 m, got {height!r}")
     reach = line.total_length * (1.0 + max_strain)
-    dist = float(np.hypot(span, height))
+    dist = math.hypot(span, height)
     if dist >= reach:
         raise InputError("length", f"line too short to reach the anchor: anchor-fairlead distance {dist:.2f} m "
                                    f">= unstretched length {line.total_length:.2f} m x (1 + max_strain "
                                    f"{max_strain:g})")
+
+
+def _newton_step(a: float, b: float, c: float, d: float, r0: float, r1: float) -> tuple[float, float] | None:
+    """Return -J^-1 r for J = [[a, b], [c, d]] by elimination with partial pivoting; None if J is singular."""
+    if abs(c) > abs(a):
+        a, b, r0, c, d, r1 = c, d, r1, a, b, r0
+    if a == 0.0:
+        return None
+    m = c / a
+    u = d - m * b
+    if u == 0.0:
+        return None
+    s1 = (r1 - m * r0) / u
+    return -(r0 - b * s1) / a, -s1
+
+
+def _newton(line: MooringLine, span: float, height: float, H: float, V: float, scale: float) -> tuple:
+    """Newton's method on the forward map from (H, V) [N], damped by back-tracking on |r|.
+
+    Stops at a fairlead-position residual of ``_TOL * scale`` [m]. Returns (H, V, the forward
+    map's terms there, the residual's two components [m]).
+    """
+    W = line.total_weight
+    f = _forward_terms(line, H, V)
+    rx, rz = f[0] - span, f[1] - height
+    for _ in range(200):
+        if max(abs(rx), abs(rz)) <= _TOL * scale:
+            break
+        step = _newton_step(f[2], f[3], f[4], f[5], rx, rz)
+        sH, sV = step if step is not None else (-rx * W / scale, -rz * W / scale)
+        r2 = rx * rx + rz * rz
+        t = 1.0
+        for _ in range(60):
+            tH, tV = H + t * sH, V + t * sV
+            if tH > 0.0 and tV > 0.0:
+                f_t = _forward_terms(line, tH, tV)
+                rx_t, rz_t = f_t[0] - span, f_t[1] - height
+                if rx_t * rx_t + rz_t * rz_t < r2 or t < 1e-6:
+                    break
+            t *= 0.5
+        else:
+            break
+        H, V, f, rx, rz = tH, tV, f_t, rx_t, rz_t
+    return H, V, f, rx, rz
 
 
 def solve_catenary(line: MooringLine, span: float, height: float, *, max_strain: float = 0.05,
@@ -314,49 +371,33 @@ def solve_catenary(line: MooringLine, span: float, height: float, *, max_strain:
     """
     span, height = float(span), float(height)
     _check_geometry(line, span, height, max_strain)
-    target = np.array([span, height])
     scale = max(span, height, 1.0)
-    x = np.array(initial if initial is not None else _initial_guess(line, span, height), dtype=float)
-    x = np.maximum(x, [1e-6 * line.total_weight, 1e-6 * line.total_weight])
-    fw = forward_map(line, *x)
-    r = np.array([fw.X, fw.Z]) - target
-    for _ in range(200):
-        if np.max(np.abs(r)) <= _TOL * scale:
-            break
-        try:
-            step = -np.linalg.solve(fw.jac, r)
-        except np.linalg.LinAlgError:
-            step = -r * line.total_weight / scale
-        t = 1.0
-        for _ in range(60):
-            trial = x + t * step
-            if trial[0] > 0.0 and trial[1] > 0.0:
-                fw_t = forward_map(line, *trial)
-                r_t = np.array([fw_t.X, fw_t.Z]) - target
-                if np.linalg.norm(r_t) < np.linalg.norm(r) or t < 1e-6:
-                    break
-            t *= 0.5
-        else:
-            break
-        x, fw, r = trial, fw_t, r_t
-    if np.max(np.abs(r)) > 1e-8 * scale:
+    H, V = initial if initial is not None else _initial_guess(line, span, height)
+    H, V, terms, rx, rz = _newton(line, span, height, max(float(H), 1e-6 * line.total_weight),
+                                  max(float(V), 1e-6 * line.total_weight), scale)
+    if max(abs(rx), abs(rz)) > 1e-8 * scale:
         # robust fallback: a general root finder on the same closed forms
         sol = optimize.root(lambda q: np.array([forward_map(line, *np.abs(q)).X - span,
                                                 forward_map(line, *np.abs(q)).Z - height]),
-                            x, jac=lambda q: forward_map(line, *np.abs(q)).jac, method="hybr", tol=1e-14)
-        x = np.abs(sol.x)
-        fw = forward_map(line, *x)
-        r = np.array([fw.X, fw.Z]) - target
-        if np.max(np.abs(r)) > 1e-6 * scale:
+                            [H, V], jac=lambda q: forward_map(line, *np.abs(q)).jac, method="hybr", tol=1e-14)
+        H, V = (float(v) for v in np.abs(sol.x))
+        terms = _forward_terms(line, H, V)
+        rx, rz = terms[0] - span, terms[1] - height
+        if max(abs(rx), abs(rz)) > 1e-6 * scale:
             raise RuntimeError(f"catenary did not converge for span {span} m, height {height} m "
-                               f"(residual {r} m)")
-    H, V = float(x[0]), float(x[1])
+                               f"(residual {np.array([rx, rz])} m)")
+    X, Z, XH, XV, ZH, ZV = terms[:6]
+    fw = _Forward(X, Z, np.array([[XH, XV], [ZH, ZV]]), *terms[6:])
+    det = XH * ZV - XV * ZH
+    if det == 0.0:
+        raise RuntimeError(f"catenary stiffness singular at span {span} m, height {height} m")
     if drag_anchor and fw.anchor_V > 1e-9 * line.total_weight:
         raise InputError("span", f"the line lifts the drag anchor (vertical anchor force {fw.anchor_V:.4g} N > 0) "
                                  f"at span {span:.2f} m: shorten the span or lengthen the line")
     return CatenarySolution(line=line, span=span, height=height, H=H, V_fairlead=V, anchor_H=fw.anchor_H,
                             anchor_V=fw.anchor_V, laid_length=fw.laid_length, touchdown_x=fw.touchdown_x,
-                            touchdown_segment=fw.touchdown_segment, stiffness=np.linalg.inv(fw.jac))
+                            touchdown_segment=fw.touchdown_segment,
+                            stiffness=np.array([[ZV, -XV], [-ZH, XH]]) / det)  # the inverse Jacobian
 
 
 def solve_for_pretension(line: MooringLine, height: float, tension: float, *, kind: str = "fairlead",

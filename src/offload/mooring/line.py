@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import csv
 from dataclasses import dataclass, field
+from functools import cached_property
 from importlib import resources
 from pathlib import Path
 
@@ -85,15 +86,24 @@ class MooringLine:
         """Minimum breaking loads [N], anchor first (NaN where not given)."""
         return np.array([s.mbl for s in self.segments])
 
-    @property
+    @cached_property
     def total_length(self) -> float:
         """Unstretched length of the whole line [m]."""
         return float(self.lengths.sum())
 
-    @property
+    @cached_property
     def total_weight(self) -> float:
         """Submerged weight of the whole line [N]."""
         return float((self.lengths * self.weights).sum())
+
+    @cached_property
+    def segment_constants(self) -> tuple[tuple[float, float, float], ...]:
+        """Per segment (length [m], weight w [N/m], EA [N]) as Python floats, anchor first.
+
+        Computed once per line (the segments are frozen): the catenary solver's inner loop reads
+        them thousands of times per equilibrium, where numpy's small-array overhead would dominate.
+        """
+        return tuple((float(s.length), float(s.weight), float(s.EA)) for s in self.segments)
 
     def with_friction(self, seabed_friction: float) -> "MooringLine":
         """Return the same segments with another sea-bed friction coefficient."""

@@ -190,21 +190,16 @@ def turret_state(turret: Turret, displacement=(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
     R = rotation_matrix(*q[3:])
     P = G + (turret.fairleads() - G0) @ R.T
     A = turret.anchors()
-    sols, forces = [], []
-    for i in range(turret.n_lines):
-        d = A[i, :2] - P[i, :2]
-        span = float(np.hypot(*d))
-        height = float(P[i, 2] - A[i, 2])
-        guess = None
-        if initial is not None:
-            guess = (initial.lines[i].H, initial.lines[i].V_fairlead)
-        s = solve_catenary(turret.line, span, height, initial=guess)
-        e = d / span
-        sols.append(s)
-        forces.append([s.H * e[0], s.H * e[1], -s.V_fairlead])
-    F = np.array(forces)
+    d = A[:, :2] - P[:, :2]
+    spans = np.hypot(d[:, 0], d[:, 1])
+    heights = P[:, 2] - A[:, 2]
+    guesses = [None] * turret.n_lines if initial is None else [(s.H, s.V_fairlead) for s in initial.lines]
+    sols = tuple(solve_catenary(turret.line, x, z, initial=g)
+                 for x, z, g in zip(spans.tolist(), heights.tolist(), guesses))
+    H = np.array([s.H for s in sols])
+    F = np.column_stack([H * (d[:, 0] / spans), H * (d[:, 1] / spans), [-s.V_fairlead for s in sols]])
     load = np.concatenate([F.sum(axis=0), np.cross(P - G, F).sum(axis=0)])
-    return TurretState(displacement=q, fairleads=P, lines=tuple(sols), line_forces=F, load=load)
+    return TurretState(displacement=q, fairleads=P, lines=sols, line_forces=F, load=load)
 
 
 def horizontal_stiffness(state: TurretState) -> np.ndarray:
@@ -265,7 +260,8 @@ def stiffness_matrix(turret: Turret, displacement=(0.0,) * 6, steps=(0.05, 0.05,
     return 0.5 * (K + K.T) if symmetric else K
 
 
-def linear_stiffness_matrix(turret: Turret, displacement=(0.0,) * 6, symmetric: bool = True) -> np.ndarray:
+def linear_stiffness_matrix(turret: Turret, displacement=(0.0,) * 6, symmetric: bool = True,
+                            initial: TurretState | None = None) -> np.ndarray:
     """Return the 6x6 linearised mooring stiffness about the displaced CoG [N/m, N, N m/rad].
 
     Each line's analytic fairlead stiffness (:func:`offload.mooring.catenary.stiffness_3d`,
@@ -283,6 +279,8 @@ def linear_stiffness_matrix(turret: Turret, displacement=(0.0,) * 6, symmetric: 
     symmetric : bool, optional
         Return (K + K^T)/2, the Hessian of the lines' potential energy
         (:mod:`offload.motions.connections`).
+    initial : TurretState | None, optional
+        A nearby state whose tensions start the lines' solves (:func:`turret_state`).
 
     Returns
     -------
@@ -291,7 +289,7 @@ def linear_stiffness_matrix(turret: Turret, displacement=(0.0,) * 6, symmetric: 
     """
     from offload.motions.point_loads import point_load_stiffness
 
-    st = turret_state(turret, displacement)
+    st = turret_state(turret, displacement, initial=initial)
     G = np.array([0.0, 0.0, turret.cog_z]) + st.displacement[:3]
     K = np.zeros((6, 6))
     for s, f, P in zip(st.lines, st.line_forces, st.fairleads):

@@ -44,6 +44,7 @@ from __future__ import annotations
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 from scipy.interpolate import PchipInterpolator
@@ -151,11 +152,17 @@ class _Law:
     s: np.ndarray | None
     f: np.ndarray | None
 
-    def _table(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    @cached_property
+    def _interpolant(self) -> tuple[PchipInterpolator, PchipInterpolator, float, float]:
+        """The table's PCHIP, its derivative and the end slopes, built once per law (the mean
+        position's Newton evaluates the law thousands of times)."""
         p = PchipInterpolator(self.s, self.f, extrapolate=False)
         dp = p.derivative()
+        return p, dp, float(dp(self.s[0])), float(dp(self.s[-1]))
+
+    def _table(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        p, dp, k_lo, k_hi = self._interpolant
         lo, hi = self.s[0], self.s[-1]
-        k_lo, k_hi = float(dp(lo)), float(dp(hi))
         inside = (s >= lo) & (s <= hi)
         n = np.where(inside, p(np.clip(s, lo, hi)),
                      np.where(s > hi, self.f[-1] + k_hi * (s - hi), self.f[0] + k_lo * (s - lo)))
@@ -340,7 +347,7 @@ def element_loads(c: Connection, law: _Law, bodies: Sequence[str], positions: Ma
     for j, r, f in ((ja, ra, n * e), (jb, rb, -n * e)):
         if j is not None:
             out[6 * j:6 * j + 3] += f
-            out[6 * j + 3:6 * j + 6] += np.cross(r, f)
+            out[6 * j + 3:6 * j + 6] += skew(r) @ f  # r x f (np.cross costs 6x more on one 3-vector)
     return out, length, n
 
 

@@ -127,14 +127,21 @@ def static_equilibrium(bodies: Sequence[str], positions: Mapping[str, Sequence[f
         F[6 * bodies.index(b):6 * bodies.index(b) + 6] = np.asarray(f, float)
     laws = [law_for(c, arranged_length(c, positions)) for c in connections]
     jt = _turret_parts(turret, bodies)
-    t0 = turret_state(turret.turret).load if jt is not None else None
+    # the latest turret state: its lines' tensions start the next solves (the iteration moves the
+    # fairleads little between two evaluations; at the same displacement the solves return at once)
+    latest = [turret_state(turret.turret)] if jt is not None else [None]
+    t0 = latest[0].load if jt is not None else None
+
+    def turret_load(qt):
+        latest[0] = turret_state(turret.turret, qt, initial=latest[0])
+        return latest[0].load
 
     def residual(q):
         r = F - C @ q
         for c, law in zip(connections, laws):
             r += element_loads(c, law, bodies, positions, q)[0]
         if jt is not None:
-            r[6 * jt:6 * jt + 6] += turret_state(turret.turret, q[6 * jt:6 * jt + 6]).load - t0
+            r[6 * jt:6 * jt + 6] += turret_load(q[6 * jt:6 * jt + 6]) - t0
         return r
 
     def tangent(q):
@@ -143,7 +150,7 @@ def static_equilibrium(bodies: Sequence[str], positions: Mapping[str, Sequence[f
             K += linearise(c, bodies, positions, q, law=law, symmetric=False).stiffness
         if jt is not None:
             s = slice(6 * jt, 6 * jt + 6)
-            K[s, s] += linear_stiffness_matrix(turret.turret, q[s], symmetric=False)
+            K[s, s] += linear_stiffness_matrix(turret.turret, q[s], symmetric=False, initial=latest[0])
         return K
 
     q = np.zeros(n)
@@ -174,5 +181,5 @@ def static_equilibrium(bodies: Sequence[str], positions: Mapping[str, Sequence[f
         warnings.warn(str(w.message), PhysicsWarning, stacklevel=2)
     if jt is not None:
         s = slice(6 * jt, 6 * jt + 6)
-        K[s, s] += linear_stiffness_matrix(turret.turret, q[s])
+        K[s, s] += linear_stiffness_matrix(turret.turret, q[s], initial=latest[0])
     return Equilibrium(bodies, q, {lin.name: lin.force for lin in lins}, tuple(lins), K, B, it)
