@@ -101,8 +101,12 @@ class _Forward:
 
 
 def _forward_terms(line: MooringLine, H: float, V_fairlead: float) -> tuple:
-    """The forward map on Python floats: (X, Z, dX/dH, dX/dV, dZ/dH, dZ/dV, anchor_H, anchor_V,
-    laid length, touchdown x, touchdown segment); :func:`forward_map` for the meaning."""
+    """Evaluate the forward map and its Jacobian on Python floats.
+
+    Returns (X, Z, dX/dH, dX/dV, dZ/dH, dZ/dV, anchor_H, anchor_V, laid length, touchdown x,
+    touchdown segment); :func:`forward_map` gives their meaning. Plain floats: on numpy arrays of two
+    or three elements the call overhead cost more than the formulas (issue 24).
+    """
     segments = line.segment_constants
     mu = line.seabed_friction
     H, V_fairlead = float(H), float(V_fairlead)
@@ -355,7 +359,9 @@ def solve_catenary(line: MooringLine, span: float, height: float, *, max_strain:
     drag_anchor : bool, optional
         The anchor must not be lifted (vertical anchor force <= 0).
     initial : tuple[float, float] | None, optional
-        Starting (H, V_F) [N]; default the inextensible catenary's.
+        Starting (H, V_F) [N], e.g. a nearby solution's (a warm start; on the MPLS20 turret a
+        fairlead 1 cm away takes 2 Newton steps, 0.5 m away 4, the default start about 6); default
+        the inextensible catenary's.
 
     Returns
     -------

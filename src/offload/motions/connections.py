@@ -154,8 +154,10 @@ class _Law:
 
     @cached_property
     def _interpolant(self) -> tuple[PchipInterpolator, PchipInterpolator, float, float]:
-        """The table's PCHIP, its derivative and the end slopes, built once per law (the mean
-        position's Newton evaluates the law thousands of times)."""
+        """Return the table's PCHIP, its derivative and the end slopes.
+
+        Built once per law: the mean position's Newton evaluates the law thousands of times.
+        """
         p = PchipInterpolator(self.s, self.f, extrapolate=False)
         dp = p.derivative()
         return p, dp, float(dp(self.s[0])), float(dp(self.s[-1]))

@@ -16,7 +16,8 @@ its zero-offset load, the lines' weight and pretension, is taken as balanced in 
 condition, which is defined with the mooring on) and the hulls' linear restoring C (zero in surge,
 sway and yaw). It is solved by Newton's method with the tangent stiffness of every term (a
 least-squares step: a free-floating direction with no load stays at zero), to a residual below
-``tol`` of the largest load.
+``tol`` of the largest load. Each evaluation of the turret starts its lines from the previous one's
+tensions (warm start: the same solutions to 4e-10 of a tension, docs/mooring.md).
 """
 
 from __future__ import annotations
