@@ -7,6 +7,8 @@ finite-element model's own accuracy (measured 4e-9 on the body mode, 1.1e-6 on t
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy.optimize import brentq
@@ -128,3 +130,20 @@ def test_tank_damping_ratio_damps_the_sloshing_mode():
     # a sloshing-dominated mode carries most of the tank's 2 %, weighted by its tank share
     assert 0.5 * 0.02 * slosh1.tank_share < slosh1.damping_ratio < 0.02 * 1.01
     assert slosh1.omega == pytest.approx(slosh0.omega, rel=1e-2)
+
+
+def test_a_tank_with_six_oscillator_modes():
+    # six oscillators make the couplings' block 6 x 6, once taken for a tank's 6 x 6 matrix (crash
+    # in a case whose grid ended at 1.0 rad/s); the modes do not depend on the cap (the folded
+    # modes are exact at the trial frequency): equal to the iteration's tolerance
+    tank, fill, rho = CuboidTank(40.0, 30.0, 20.0), 8.0, 1000.0
+    m = 5.0e6
+    sys_, hyd = _tank_system(m * 0.5**2, m, tank, fill, rho)
+    size = np.abs(hyd.participation).max(axis=1)
+    w_n = np.sort(np.sqrt(G * hyd.eigenvalues[(size > 1e-12 * size.max()) & (hyd.eigenvalues > 0)]))
+    six = tank_modal(hyd, rho, (0.0, 0.0, 0.0), 0.0, omega_cap=0.5 * (w_n[5] + w_n[6]), name="t")
+    assert six.omega.size == 6
+    modes = natural_modes(dataclasses.replace(sys_, tanks=(six,)), (0.1, 2.0))
+    ref = natural_modes(sys_, (0.1, 2.0))
+    for a, b in zip(modes[:2], ref[:2]):
+        assert a.omega == pytest.approx(b.omega, rel=1e-7)

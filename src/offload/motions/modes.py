@@ -220,12 +220,19 @@ def exterior_interpolant(exterior: xr.Dataset, dofs: Sequence[str]) -> Callable[
 
 
 def _placed(tank: TankModal, n: int, block: np.ndarray) -> np.ndarray:
-    """Return a tank's 6x6 (or 6 x k) block placed at its body's rows and columns of an n-dof system."""
+    """Return a tank's 6x6 block placed at its body's rows and columns of an n-dof system."""
     i = 6 * tank.body
-    if block.ndim == 2 and block.shape == (6, 6):
-        out = np.zeros((n, n), dtype=block.dtype)
-        out[i:i + 6, i:i + 6] = block
-        return out
+    out = np.zeros((n, n), dtype=block.dtype)
+    out[i:i + 6, i:i + 6] = block
+    return out
+
+
+def _placed_rows(tank: TankModal, n: int, block: np.ndarray) -> np.ndarray:
+    """Return a tank's 6 x k block (e.g. its modes' couplings) placed at its body's rows of an n-dof system.
+
+    Kept apart from :func:`_placed`: with k = 6 oscillator modes the shape alone cannot tell the two.
+    """
+    i = 6 * tank.body
     out = np.zeros((n,) + block.shape[1:], dtype=block.dtype)
     out[i:i + 6] = block
     return out
@@ -248,7 +255,7 @@ def _pencil(system: ModalSystem, omega_e: float):
         damp = damp + _placed(t, n, omega_e * folded.imag)  # -omega^2 i Im A = -i omega (omega Im A)
         stiff = stiff + _placed(t, n, t.static_stiffness)
         if t.omega.size:
-            cols.append(np.sqrt(t.density * t.g) * _placed(t, n, t.coupling.T))
+            cols.append(np.sqrt(t.density * t.g) * _placed_rows(t, n, t.coupling.T))
             w_n.append(t.omega)
             zeta.append(np.full(t.omega.size, t.damping_ratio))
             labels.extend(t.labels)
