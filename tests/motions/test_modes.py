@@ -7,8 +7,6 @@ finite-element model's own accuracy (measured 4e-9 on the body mode, 1.1e-6 on t
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import pytest
 from scipy.optimize import brentq
@@ -133,17 +131,28 @@ def test_tank_damping_ratio_damps_the_sloshing_mode():
 
 
 def test_a_tank_with_six_oscillator_modes():
-    # six oscillators make the couplings' block 6 x 6, once taken for a tank's 6 x 6 matrix (crash
-    # in a case whose grid ended at 1.0 rad/s); the modes do not depend on the cap (the folded
-    # modes are exact at the trial frequency): equal to the iteration's tolerance
+    # six oscillators make the couplings' block 6 x 6, once taken for a tank's 6 x 6 matrix and placed
+    # as one (a two-body case whose grid ended at 1.0 rad/s crashed); the modes do not depend on the
+    # cap (the folded modes are exact at the trial frequency): equal to the iteration's tolerance.
+    # Two bodies, the tank on the second: a stiff first body, the tank's body as in _tank_system
     tank, fill, rho = CuboidTank(40.0, 30.0, 20.0), 8.0, 1000.0
     m = 5.0e6
-    sys_, hyd = _tank_system(m * 0.5**2, m, tank, fill, rho)
+    one, hyd = _tank_system(m * 0.5**2, m, tank, fill, rho)
     size = np.abs(hyd.participation).max(axis=1)
     w_n = np.sort(np.sqrt(G * hyd.eigenvalues[(size > 1e-12 * size.max()) & (hyd.eigenvalues > 0)]))
-    six = tank_modal(hyd, rho, (0.0, 0.0, 0.0), 0.0, omega_cap=0.5 * (w_n[5] + w_n[6]), name="t")
-    assert six.omega.size == 6
-    modes = natural_modes(dataclasses.replace(sys_, tanks=(six,)), (0.1, 2.0))
-    ref = natural_modes(sys_, (0.1, 2.0))
+    z6 = np.zeros((6, 6))
+
+    def two_bodies(cap):
+        tank_model = tank_modal(hyd, rho, (0.0, 0.0, 0.0), 0.0, omega_cap=cap, name="t", body=1)
+        stiff = np.diag([1e16, 1e16, 1e16, 1e20, 1e20, 1e20])
+        return ModalSystem(tuple(f"{b}__{d}" for b in "ab" for d in one.dofs), np.block([[one.mass, z6], [z6, one.mass]]),
+                           np.block([[stiff, z6], [z6, one.stiffness]]), np.zeros((12, 12)), _zero_exterior(12),
+                           (tank_model,)), tank_model
+
+    six, model = two_bodies(0.5 * (w_n[5] + w_n[6]))
+    assert model.omega.size == 6
+    modes = natural_modes(six, (0.1, 2.0))
+    ref = natural_modes(two_bodies(3.0)[0], (0.1, 2.0))
+    assert len(modes) >= 2
     for a, b in zip(modes[:2], ref[:2]):
         assert a.omega == pytest.approx(b.omega, rel=1e-7)
