@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import math
 
@@ -436,3 +437,12 @@ def test_flng_keel_fineness_and_flare_shape_the_bow_sections():
     assert plain.particulars.fullness == flared.particulars.fullness
     deck = 21.0
     assert np.all(_bow_row(flared, deck)[1:-1] > _bow_row(plain, deck)[1:-1])
+
+
+def test_build_hull_is_kept_per_parameters_and_fidelity():
+    # one mesh per (parameters, fidelity, name): the stages of a run share it
+    p = BoxHullParameters(length=100.0, breadth=20.0, draft=5.0, depth=10.0)
+    a = build_hull(p, "coarse", name="box")
+    assert build_hull(BoxHullParameters(length=100.0, breadth=20.0, draft=5.0, depth=10.0), "coarse", name="box") is a
+    assert build_hull(p, "standard", name="box") is not a
+    assert build_hull(dataclasses.replace(p, draft=6.0), "coarse", name="box").wetted.nb_faces > 0

@@ -20,6 +20,8 @@ displacement.
 
 from __future__ import annotations
 
+import functools
+
 import math
 from abc import ABC, abstractmethod
 from dataclasses import asdict, dataclass, field, fields
@@ -751,12 +753,16 @@ def panel_size_for(params, fidelity: str | float) -> float:
     return h
 
 
+@functools.lru_cache(maxsize=32)
 def build_hull(params: BoxHullParameters | LNGCHullParameters | FLNGHullParameters,
                fidelity: str | float = "standard", *, name: str | None = None) -> HullMesh:
     """Mesh a parametric hull at a fidelity level or target panel size [m]; see :class:`HullMesh`.
 
     For the LNGC and FLNG the fullness exponent of the ends is tuned (Brent's method) until the
-    wetted mesh displaces ``params.displacement`` to a relative 1e-6.
+    wetted mesh displaces ``params.displacement`` to a relative 1e-6. Kept per (parameters,
+    fidelity, name), like :func:`offload.sloshing.hydrodynamics.solve_tank`: a run meshes each hull
+    once instead of at every stage (64 times at standard fidelity, 0.6 s each); the meshes are not
+    changed in place anywhere.
 
     Parameters
     ----------
