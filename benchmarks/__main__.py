@@ -28,6 +28,7 @@ def suite() -> dict:
     from benchmarks.bench_iterative import bench_iterative
     from benchmarks.bench_levers import bench_deep_water, bench_interpolation
     from benchmarks.bench_mooring import bench_mooring
+    from benchmarks.bench_modes import bench_modes
     from benchmarks.bench_pipeline import bench_pipeline
     from benchmarks.bench_study import bench_study
     from benchmarks.bench_transfer import bench_transfer
@@ -35,7 +36,7 @@ def suite() -> dict:
     return {"fidelity": bench_fidelity, "study": bench_study, "transfer": bench_transfer, "scaling": bench_scaling,
             "profile": bench_profile, "memory": bench_memory, "deep_water": bench_deep_water,
             "interpolation": bench_interpolation, "iterative": bench_iterative, "drift": bench_drift, "pipeline": bench_pipeline, "tanks": _tanks,
-            "convergence": bench_convergence, "mooring": bench_mooring}
+            "convergence": bench_convergence, "mooring": bench_mooring, "modes": bench_modes}
 
 
 def main(argv: list[str] | None = None) -> int:

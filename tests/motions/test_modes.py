@@ -156,3 +156,50 @@ def test_a_tank_with_six_oscillator_modes():
     assert len(modes) >= 2
     for a, b in zip(modes[:2], ref[:2]):
         assert a.omega == pytest.approx(b.omega, rel=1e-7)
+
+
+def _two_tank_body():
+    """A 6-dof body with two identical cuboid tanks placed port and starboard (equal shares by symmetry),
+    frequency-dependent added mass and radiation damping (damping ratios from 1e-2 down to the sloshing
+    modes' 1e-6 or so), free in all six dofs."""
+    tank = CuboidTank(40.0, 30.0, 20.0)
+    hyd = solve_tank(tank, 8.0)
+    tanks = tuple(tank_modal(hyd, 500.0, (10.0, y, -4.0), 0.0, omega_cap=2.0, name=name)
+                  for name, y in (("port", 20.0), ("starboard", -20.0)))
+    m, inertia = 8.0e7, np.array([4e10, 5e12, 5e12])
+    M = np.diag([m, m, m, *inertia])
+    K = np.diag([2e5, 3e5, 3e8, 2e10, 8e11, 1e9])
+    A0 = np.diag([0.1 * m, 0.8 * m, 1.2 * m, 0.3 * inertia[0], inertia[1], 0.5 * inertia[2]])
+    A0[1, 3] = A0[3, 1] = 0.05 * np.sqrt(m * inertia[0])  # sway-roll coupling
+
+    def exterior(w):
+        return A0 / (1 + w**2), 0.2 * A0 * w**2 * np.exp(-(w**2))
+
+    return ModalSystem(tuple("Surge Sway Heave Roll Pitch Yaw".split()), M, K, 1e-3 * K, exterior, tanks)
+
+
+def test_structured_inverse_iteration_equals_the_dense_eigenproblem():
+    # the default path follows each mode by structured inverse iteration; dense=True solves every
+    # trial frequency's whole companion eigenproblem (the former way). Tolerances: the fixed point
+    # stops at 1e-10, so the two stop a few 1e-13 apart in frequency (asserted 1e-11); damping ratios
+    # to the eigensolvers' round-off, eps ||A|| ~ 1e-15 in -Re(lambda)/|lambda| (asserted 1e-13 absolute
+    # and 1e-9 relative: a permutation of the companion matrix moves the dense values themselves by
+    # that much); shares to 1e-9; shapes weighted by sqrt(rigid mass) (the energy measure's scaling,
+    # so that metres and radians compare) to 1e-9 of their largest component (measured 3e-11: in
+    # metres and radians a component zero by symmetry, 3e-15 m against 1e-16 m, is 7e-9 of the largest).
+    system = _two_tank_body()
+    weight = np.sqrt(np.diag(system.mass))
+    dense = natural_modes(system, (0.05, 1.6), dense=True)
+    fast = natural_modes(system, (0.05, 1.6))
+    assert len(dense) == len(fast) >= 8
+    assert sum(md.tank_mode is not None for md in dense) >= 3
+    for d, f in zip(dense, fast):
+        assert (f.dominant_dof, f.tank_mode) == (d.dominant_dof, d.tank_mode)
+        assert f.omega == pytest.approx(d.omega, rel=1e-11)
+        assert f.damped_omega == pytest.approx(d.damped_omega, rel=1e-11)
+        assert f.damping_ratio == pytest.approx(d.damping_ratio, rel=1e-9, abs=1e-13)
+        assert f.tank_share == pytest.approx(d.tank_share, abs=1e-9)
+        x_f, x_d = f.shape * weight, d.shape * weight  # mass-weighted: metres and radians alike
+        np.testing.assert_allclose(x_f, x_d, rtol=0, atol=1e-9 * np.abs(x_d).max())
+    # identical tanks placed alike hold equal shares: the first tank names the mode, whatever the rounding
+    assert all(md.tank_mode.startswith("port") for md in fast if md.tank_mode)

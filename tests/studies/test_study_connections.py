@@ -252,3 +252,56 @@ def test_implied_loads_hold_the_arrangement_and_a_drift_load_adds_to_them():
     net = sum(-lin.force * lin.direction for lin in pushed.linearised.values())  # each element's B end is the carrier
     assert all(c.ends[1].body == "lngc" for c in elements)
     np.testing.assert_allclose(net[:2], -implied["lngc"][:2], atol=1e-6 * 1.5e5)
+
+
+@pytest.mark.slow
+def test_hawser_system_modes_equal_the_dense_eigenproblem():
+    """The bundled tandem_hawser (lng50) with a synthetic frequency-dependent exterior (added mass
+    A0 / (1 + w^2), damping 0.05 A0 w^2 exp(-w^2); no BEM): its modes by the default structured
+    inverse iteration equal those of the whole eigenproblem at every trial frequency (dense=True):
+    the same count and names (there the nearest eigenvalue, not the one continuing the mode's vector,
+    is taken: two close lngc modes near 0.86 rad/s), frequencies to 1e-11 (measured 5e-12: the fixed
+    point stops at 1e-10), damping ratios to 1e-12 absolute and 1e-9 relative (measured 1e-13 and 1e-8
+    on a mode of zeta = 2e-8, whose dense value itself moves by 3e-9 under a permutation of the companion
+    matrix), shapes to 1e-9 of their largest amplitude (measured 6e-11)."""
+    import functools
+    from unittest import mock
+
+    import xarray as xr
+
+    from offload.motions.condition_matrices import condition_matrices
+    from offload.motions.modes import natural_modes
+    from offload.motions.multi_body import system_dofs
+    from offload.studies.seakeeping import system_modes
+
+    case = load_case("mpls20")
+    name = "tandem_hawser"
+    transfer = dict(case.transfer)
+    transfer[name] = dataclasses.replace(case.transfer[name], conditions={"flng": ["operating"], "lngc": ["lng50"]})
+    case = dataclasses.replace(case, transfer=transfer)
+    bodies = list(case.arrangements[case.transfer[name].arrangement].positions)
+    loaded = {v: [loaded_condition(case, vessel_model(case, v), case.transfer[name].conditions[v][0])] for v in bodies}
+    links = study_connections(case, name, loaded)
+    names = system_dofs(bodies)
+    w = np.linspace(0.1, 1.6, 16)
+    A = np.zeros((12, 12))
+    for j, v in enumerate(bodies):
+        lc = loaded[v][0]
+        m, inertia = lc.total_mass, np.diag(lc.mass_matrix())[3:]
+        A[6 * j:6 * j + 6, 6 * j:6 * j + 6] = np.diag([0.06 * m, 0.8 * m, m, 0.2 * inertia[0], inertia[1],
+                                                       0.5 * inertia[2]])
+    dims = ("omega", "influenced_dof", "radiating_dof")
+    ext = xr.Dataset({"added_mass": (dims, np.array([A / (1 + x**2) for x in w])),
+                      "radiation_damping": (dims, np.array([0.05 * A * x**2 * np.exp(-(x**2)) for x in w]))},
+                     coords={"omega": w, "influenced_dof": names, "radiating_dof": names})
+    mats = [condition_matrices(loaded[v][0], w, ext, body=v) for v in bodies]
+    liquids = [loaded[v][0].liquids for v in bodies]
+    fast = system_modes(names, mats, liquids, ext, links)
+    with mock.patch("offload.studies.seakeeping.natural_modes", functools.partial(natural_modes, dense=True)):
+        dense = system_modes(names, mats, liquids, ext, links)
+    assert len(fast) == len(dense) >= 12
+    for d, f in zip(dense, fast):
+        assert (f.dominant_dof, f.tank_mode) == (d.dominant_dof, d.tank_mode)
+        assert f.omega == pytest.approx(d.omega, rel=1e-11)
+        assert f.damping_ratio == pytest.approx(d.damping_ratio, rel=1e-9, abs=1e-12)
+        np.testing.assert_allclose(f.shape, d.shape, rtol=0, atol=1e-9 * np.abs(d.shape).max())

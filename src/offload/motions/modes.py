@@ -21,15 +21,21 @@ highest frequency of interest becomes an oscillator coordinate q_n of an augment
 (lambda = -i omega; eliminating q_n gives the modal sum back). The modes above ``cap`` are weakly
 coupled and far above the range: their terms are evaluated exactly at the trial frequency, with
 the exterior coefficients. The quadratic eigenproblem is linearised to first order (companion form)
-and solved by :func:`numpy.linalg.eig` at a trial frequency omega_e for A(omega_e), B(omega_e);
-each mode is then iterated to its own frequency, omega_e <- Im lambda, until it no longer moves
-(the frequency-dependent eigenproblem solved by fixed point, as e.g. for the wet modes of
-Newman 1977, Marine Hydrodynamics, sect. 6.19: the coefficients are taken at the mode's frequency).
+and solved whole (:func:`numpy.linalg.eigvals`) at the anchor frequencies omega_e for A(omega_e),
+B(omega_e); each mode is then iterated to its own frequency, omega_e <- Im lambda, until it no
+longer moves (the frequency-dependent eigenproblem solved by fixed point, as e.g. for the wet modes
+of Newman 1977, Marine Hydrodynamics, sect. 6.19: the coefficients are taken at the mode's
+frequency). At each trial frequency of that iteration only the one eigenvalue is needed, the one
+nearest the previous: it is found by structured inverse iteration (:func:`_nearest`: the companion
+matrix never formed, the tank oscillators eliminated onto the ship's dofs), the dense eigensolver
+only where that fails (``dense=True`` uses it throughout: the reference, equal to round-off,
+tests/motions/test_modes.py, benchmarks/bench_modes.py).
 
 Reported per mode: the undamped natural frequency |lambda| [rad/s] (for a mass-spring-damper
 exactly sqrt(k/m)), the damping ratio -Re(lambda)/|lambda|, the damped frequency Im(lambda), the
 shape (ship amplitudes), the dominant ship degree of freedom and, where the tank coordinates hold
-most of the mode's kinetic-energy measure, the dominant tank mode. The energy measure is |x|^2 of
+most of the mode's kinetic-energy measure, the dominant tank mode (of identical tanks holding equal
+shares, the first). The energy measure is |x|^2 of
 the coordinates scaled to unit diagonal mass (ship: x_i = sqrt(M_ii) s_i; tank: p_n =
 sqrt(rho g) q_n, whose oscillator mass is then 1).
 """
@@ -38,6 +44,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 import xarray as xr
@@ -56,6 +63,10 @@ DEFAULT_CAP = 1.2
 UNCOUPLED_SHARE = 1e-6
 #: A mode is labelled by a tank mode when the tank coordinates hold more than this share.
 TANK_DOMINANT_SHARE = 0.5
+#: Tank modes whose energy measures agree to this relative tolerance hold equal shares (identical
+#: tanks placed alike: they differ by round-off only); the first of them, in the case's order of the
+#: tanks, names the mode, so that the name does not depend on the eigensolver's rounding.
+EQUAL_SHARE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -125,11 +136,13 @@ def tank_modal(hydro, density: float, position, damping_ratio: float = 0.0, *, o
     labels = tuple(f"{name} {m.direction} {m.order}" + (f" ({m.indices[0]},{m.indices[1]})"
                                                         if m.direction == "mixed" else "")
                    for m, keep in zip(hydro.modes, osc) if keep)
-    G_rest, lam_rest, w_rest = G[rest], lam[rest], w_n[rest]
+    lam_rest, w_rest = lam[rest], w_n[rest]
+    outer = rho * np.einsum("ni,nj->nij", G[rest], G[rest]).reshape(-1, 36)  # rho g_n g_n^T, once
 
     def folded(omega: float) -> np.ndarray:
         den = lam_rest - omega**2 / g - 2j * damping_ratio * w_rest * omega / g
-        return rho * np.einsum("n,ni,nj->ij", 1.0 / den, G_rest, G_rest)
+        inv = 1.0 / den
+        return (inv.real @ outer + 1j * (inv.imag @ outer)).reshape(6, 6)  # two real products: no complex copy
 
     return TankModal(name=name, body=body, density=rho, damping_ratio=float(damping_ratio),
                      static_mass=rho * T @ hydro.static @ T.T,
@@ -153,6 +166,29 @@ class ModalSystem:
     damping: np.ndarray
     exterior: Callable[[float], tuple[np.ndarray, np.ndarray]] = field(repr=False)
     tanks: tuple[TankModal, ...] = ()
+
+    @cached_property
+    def frequency_independent(self) -> dict:
+        """The parts of the augmented system that do not depend on the trial frequency, made once.
+
+        ``mass`` and ``stiffness`` (n x n): the rigid ones plus the tanks' static liquid mass and
+        uniform-mode restoring; ``coupling`` (n x m) sqrt(rho g) g_n of every oscillator in the
+        system's dofs, ``omega`` and ``damping_ratio`` (m,), ``labels`` (m).
+        """
+        n = len(self.dofs)
+        mass, stiff = self.mass.astype(float), self.stiffness.astype(float)
+        cols, w_n, zeta, labels = [], [], [], []
+        for t in self.tanks:
+            mass = mass + _placed(t, n, t.static_mass)
+            stiff = stiff + _placed(t, n, t.static_stiffness)
+            if t.omega.size:
+                cols.append(np.sqrt(t.density * t.g) * _placed_rows(t, n, t.coupling.T))
+                w_n.append(t.omega)
+                zeta.append(np.full(t.omega.size, t.damping_ratio))
+                labels.extend(t.labels)
+        return dict(mass=mass, stiffness=stiff, coupling=np.hstack(cols) if cols else np.zeros((n, 0)),
+                    omega=np.concatenate(w_n) if w_n else np.zeros(0),
+                    damping_ratio=np.concatenate(zeta) if zeta else np.zeros(0), labels=labels)
 
 
 @dataclass(frozen=True)
@@ -238,54 +274,182 @@ def _placed_rows(tank: TankModal, n: int, block: np.ndarray) -> np.ndarray:
     return out
 
 
-def _pencil(system: ModalSystem, omega_e: float):
-    """Return the first-order (companion) matrix of the augmented system at the trial frequency.
+@dataclass(frozen=True)
+class _Quadratic:
+    """The augmented system at one trial frequency, in coordinates scaled to unit diagonal mass.
 
-    The scaling of the ship coordinates and the tank-mode frequencies and labels.
+    ship:  ks x + h p + lambda bs x + lambda^2 ms x = 0
+    tank:  Omega^2 p + lambda 2 Z Omega p + lambda^2 (p - h^T x) = 0
+
+    ``ks``, ``bs``, ``ms`` (n x n), ``h`` (n x m), ``w_n`` and ``zeta`` (m,) the oscillators'
+    frequencies [rad/s] and damping ratios, ``scale`` (n,) the ship coordinates' scaling
+    x = s / scale, ``labels`` the tank modes' names.
     """
-    n = len(system.dofs)
+
+    ks: np.ndarray
+    bs: np.ndarray
+    ms: np.ndarray
+    h: np.ndarray
+    w_n: np.ndarray
+    zeta: np.ndarray
+    scale: np.ndarray
+    labels: list[str]
+
+    @property
+    def n(self) -> int:
+        """Number of ship coordinates."""
+        return self.ks.shape[0]
+
+
+def _quadratic(system: ModalSystem, omega_e: float) -> _Quadratic:
+    """Return the augmented system at the trial frequency ``omega_e`` [rad/s] (module docstring)."""
+    const = system.frequency_independent
     a, b = system.exterior(omega_e)
-    mass = system.mass + a
+    mass = const["mass"] + a
     damp = system.damping + b
-    stiff = system.stiffness.copy()
-    cols, w_n, zeta, labels = [], [], [], []
     for t in system.tanks:
         folded = t.folded(omega_e)
-        mass = mass + _placed(t, n, t.static_mass + folded.real)
-        damp = damp + _placed(t, n, omega_e * folded.imag)  # -omega^2 i Im A = -i omega (omega Im A)
-        stiff = stiff + _placed(t, n, t.static_stiffness)
-        if t.omega.size:
-            cols.append(np.sqrt(t.density * t.g) * _placed_rows(t, n, t.coupling.T))
-            w_n.append(t.omega)
-            zeta.append(np.full(t.omega.size, t.damping_ratio))
-            labels.extend(t.labels)
+        i = slice(6 * t.body, 6 * t.body + 6)
+        mass[i, i] += folded.real
+        damp[i, i] += omega_e * folded.imag  # -omega^2 i Im A = -i omega (omega Im A)
     d = np.sqrt(np.abs(np.diag(mass)))
     if np.any(d == 0):
         raise InputError("mass", "every degree of freedom needs a positive diagonal mass")
     scale = 1.0 / d
-    ms = scale[:, None] * mass * scale[None, :]
-    bs = scale[:, None] * damp * scale[None, :]
-    ks = scale[:, None] * stiff * scale[None, :]
-    h = scale[:, None] * np.hstack(cols) if cols else np.zeros((n, 0))
-    w_n = np.concatenate(w_n) if w_n else np.zeros(0)
-    zeta = np.concatenate(zeta) if zeta else np.zeros(0)
-    m = w_n.size
-    # ship:  ks x + h p + lambda bs x + lambda^2 ms x = 0
-    # tank:  Omega^2 p + lambda 2 Z Omega p + lambda^2 (p - h^T x) = 0
-    K = np.block([[ks, h], [np.zeros((m, n)), np.diag(w_n**2)]])
-    C = np.block([[bs, np.zeros((n, m))], [np.zeros((m, n)), np.diag(2 * zeta * w_n)]])
-    Minv_top = np.linalg.inv(ms)
+    return _Quadratic(ks=scale[:, None] * const["stiffness"] * scale[None, :],
+                      bs=scale[:, None] * damp * scale[None, :], ms=scale[:, None] * mass * scale[None, :],
+                      h=scale[:, None] * const["coupling"], w_n=const["omega"], zeta=const["damping_ratio"],
+                      scale=scale, labels=const["labels"])
+
+
+def _companion(q: _Quadratic) -> np.ndarray:
+    """Return the first-order (companion) matrix of the augmented system, (2N x 2N), N = n + m."""
+    n, m, h, w_n = q.n, q.w_n.size, q.h, q.w_n
+    K = np.block([[q.ks, h], [np.zeros((m, n)), np.diag(w_n**2)]])
+    C = np.block([[q.bs, np.zeros((n, m))], [np.zeros((m, n)), np.diag(2 * q.zeta * w_n)]])
+    Minv_top = np.linalg.inv(q.ms)
     Minv = np.block([[Minv_top, np.zeros((n, m))], [h.T @ Minv_top, np.eye(m)]])
     N = n + m
-    comp = np.block([[np.zeros((N, N)), np.eye(N)], [-Minv @ K, -Minv @ C]])
-    return comp, scale, labels, n
+    return np.block([[np.zeros((N, N)), np.eye(N)], [-Minv @ K, -Minv @ C]])
 
 
-def _eig(system: ModalSystem, omega_e: float):
-    comp, scale, labels, n = _pencil(system, omega_e)
-    lam, vec = np.linalg.eig(comp)
-    N = comp.shape[0] // 2
-    return lam, vec[:N], scale, labels, n
+#: Structured inverse iteration (:func:`_nearest`): steps at the fixed shift, then at the updated one.
+FIXED_SHIFT_STEPS = 40
+UPDATED_SHIFT_STEPS = 4
+#: Relative change of the estimate between two fixed-shift steps (it having shrunk tenfold, so the
+#: nearest eigenvalue dominates) at which the shift starts to follow the estimate, and the change
+#: of a Rayleigh-quotient step (quadratic convergence: the next would be round-off) that ends it.
+SHIFT_UPDATE_BELOW = 1e-8
+CONVERGED = 1e-13
+#: Tank oscillators whose omega_n^2 + 2 zeta omega_n lambda + lambda^2 is below this share of
+#: omega_n^2 at the shift are kept beside the ship coordinates, not eliminated (the elimination
+#: would divide by a near-zero pivot: the solve is then unstable, e.g. at a tank-mode combination
+#: the ship does not move, an eigenvalue on the pole).
+NEAR_POLE = 1e-2
+#: A shift this close (relative) to a tank oscillator's pole i omega_n (an undamped tank mode the
+#: ship does not move, an exact eigenvalue) is moved off it by as much: the elimination divides by
+#: omega_n^2 + lambda^2, and a shift this close converges at once all the same.
+POLE_GAP = 1e-12
+
+
+def _start(q: _Quadratic) -> np.ndarray:
+    """Return the fixed pseudo-random unit start (N,) of the inverse iterations.
+
+    It has a component along every eigenvector (ones has none along the antisymmetric combinations
+    of identical tanks).
+    """
+    v = np.random.default_rng(0).standard_normal(q.n + q.w_n.size) + 0j
+    return v / np.linalg.norm(v)
+
+
+def _shifted_solve(q: _Quadratic, shift: complex, v1: np.ndarray, v2: np.ndarray):
+    """Return (y1, y2, shift) with (A - shift I) [y1; y2] = [v1; v2], A the companion matrix (:func:`_nearest`).
+
+    A shift on an undamped tank mode's pole (:data:`POLE_GAP`) is moved off it first (the shift
+    used is returned). Raises numpy.linalg.LinAlgError if the system is singular.
+    """
+    n, h, hT, w2 = q.n, q.h, q.h.T, q.w_n**2
+    c_tank = 2 * q.zeta * q.w_n
+    d = w2 + shift * c_tank + shift**2
+    if np.any(np.abs(d) <= POLE_GAP * w2):
+        shift = shift + 1j * POLE_GAP * abs(shift)
+        d = w2 + shift * c_tank + shift**2
+    u = v2 + shift * v1  # rhs = -M u - C v1
+    rhs_x = -(q.ms @ u[:n]) - q.bs @ v1[:n]
+    rhs_p = hT @ u[:n] - u[n:] - c_tank * v1[n:]
+    ship = q.ks + shift * q.bs + shift**2 * q.ms
+    near = np.abs(d) < NEAR_POLE * w2  # kept beside the ship coordinates, not eliminated
+    if near.any():
+        far = ~near
+        h_far, h_near = h[:, far], h[:, near]
+        k = h_near.shape[1]
+        block = np.zeros((n + k, n + k), complex)
+        block[:n, :n] = ship + shift**2 * (h_far / d[far]) @ h_far.T
+        block[:n, n:], block[n:, :n] = h_near, -shift**2 * h_near.T
+        block[n:, n:][np.diag_indices(k)] = d[near]
+        y = np.linalg.solve(block, np.concatenate([rhs_x - h_far @ (rhs_p[far] / d[far]), rhs_p[near]]))
+        y1 = np.empty_like(v1)
+        y1[:n], y1[n:][near] = y[:n], y[n:]
+        y1[n:][far] = (rhs_p[far] + shift**2 * (h_far.T @ y[:n])) / d[far]
+    else:
+        y_x = np.linalg.solve(ship + shift**2 * (h / d) @ hT, rhs_x - h @ (rhs_p / d))
+        y1 = np.concatenate([y_x, (rhs_p + shift**2 * (hT @ y_x)) / d])
+    return y1, v1 + shift * y1, shift
+
+
+def _nearest(q: _Quadratic, sigma: complex):
+    """Return the eigenpair (lambda, z) of the augmented system nearest ``sigma``, or None if not found.
+
+    Inverse iteration on the companion matrix A without forming it: with M = [[ms, 0], [-h^T, I]],
+    C = diag(bs, 2 Z Omega) and K = [[ks, h], [0, Omega^2]], (A - sigma I) [y1; y2] = [r1; r2] is
+    Q(sigma) y1 = -M (r2 + sigma r1) - C r1, y2 = r1 + sigma y1 with Q = K + sigma C + sigma^2 M,
+    and the tank rows of Q(sigma) are diagonal: they are eliminated onto the n ship coordinates
+    (the modal sum, d = Omega^2 + 2 sigma Z Omega + sigma^2):
+
+        (ks + sigma bs + sigma^2 (ms + h D^-1 h^T)) y_x = rhs_x - h D^-1 rhs_p,
+        y_p = D^-1 (rhs_p + sigma^2 h^T y_x),
+
+    all but those near their pole (:data:`NEAR_POLE`), which are solved for with the ship's.
+
+    The shift is held at ``sigma`` (converging to the eigenvalue nearest it, as the dense search
+    picks) until the estimate settles (:data:`SHIFT_UPDATE_BELOW`), then follows it
+    (Rayleigh-quotient steps, quadratic convergence) until a step changes it by less than
+    :data:`CONVERGED`. It starts from a fixed
+    pseudo-random vector, with a component along every eigenvector: the dominant one is then the
+    eigenvalue nearest ``sigma``, as the dense search picks (a start at the mode's previous vector
+    would follow the mode instead, past a nearer neighbour). Not ones, which is orthogonal to the
+    antisymmetric combinations of identical tanks. None (the caller solves the dense problem) when it
+    does not get there, or the eigenvalue reached has no positive damped frequency.
+    """
+    sq = lambda v: float(np.vdot(v, v).real)  # noqa: E731  (squared 2-norm)
+    v1 = _start(q)
+    v2, shift, updating = sigma * v1, sigma, 0
+    previous, last_change = sigma, np.inf  # the shift is the first estimate
+    for _ in range(FIXED_SHIFT_STEPS + UPDATED_SHIFT_STEPS):
+        try:
+            y1, y2, shift = _shifted_solve(q, shift, v1, v2)
+        except np.linalg.LinAlgError:
+            return None
+        vy = np.vdot(v1, y1) + np.vdot(v2, y2)
+        if vy == 0 or not np.isfinite(vy):
+            return None
+        lam = shift + (sq(v1) + sq(v2)) / vy  # (A - shift)^-1 v = v / (lambda - shift) at an eigenvector
+        norm = np.sqrt(sq(y1) + sq(y2))
+        v1, v2 = y1 / norm, y2 / norm
+        change = abs(lam - previous)
+        if updating:
+            if change <= CONVERGED * abs(lam):
+                return (lam, v1) if lam.imag > 0 else None
+            if updating == UPDATED_SHIFT_STEPS:
+                return None
+            shift, updating = lam, updating + 1
+        elif change <= 0.1 * last_change and change <= SHIFT_UPDATE_BELOW * abs(lam):
+            # the nearest eigenvalue dominates (the error shrinks tenfold a step or more)
+            if change <= CONVERGED * abs(lam):  # converged at the fixed shift already
+                return (lam, v1) if lam.imag > 0 else None
+            shift, updating = lam, 1  # follow it
+        previous, last_change = lam, change
+    return None
 
 
 def _describe(system: ModalSystem, lam: complex, z: np.ndarray, scale: np.ndarray, labels: list[str],
@@ -297,7 +461,7 @@ def _describe(system: ModalSystem, lam: complex, z: np.ndarray, scale: np.ndarra
     k = int(np.argmax(ex))
     shape = x * scale  # physical amplitudes s = S^-1 x
     shape = shape / x[k] * np.abs(x[k]) / np.abs(x).max() if np.abs(x[k]) > 0 else shape
-    tank = labels[int(np.argmax(ep))] if ep.size and share > TANK_DOMINANT_SHARE else None
+    tank = labels[int(np.argmax(ep >= (1.0 - EQUAL_SHARE) * ep.max()))] if ep.size and share > TANK_DOMINANT_SHARE else None
     r = abs(lam)
     return NaturalMode(omega=float(r), damping_ratio=float(-lam.real / r), damped_omega=float(lam.imag),
                        dominant_dof=system.dofs[k], tank_mode=tank, tank_share=share, shape=shape,
@@ -305,7 +469,7 @@ def _describe(system: ModalSystem, lam: complex, z: np.ndarray, scale: np.ndarra
 
 
 def natural_modes(system: ModalSystem, omega_range: tuple[float, float], *, anchors: Sequence[float] | None = None,
-                  rtol: float = 1e-10, max_iterations: int = 60) -> list[NaturalMode]:
+                  rtol: float = 1e-10, max_iterations: int = 60, dense: bool = False) -> list[NaturalMode]:
     """Return the oscillatory natural modes with damped frequency in ``omega_range`` [rad/s], ascending.
 
     Every eigenvalue found near an anchor is iterated to its own frequency. Modes that move no
@@ -324,6 +488,9 @@ def natural_modes(system: ModalSystem, omega_range: tuple[float, float], *, anch
         Relative tolerance of each mode's frequency.
     max_iterations : int, optional
         Fixed-point iterations per mode.
+    dense : bool, optional
+        Solve the whole eigenproblem at every trial frequency (the reference, about 3x slower on
+        the bundled case) instead of the structured inverse iteration that follows the one mode.
 
     Returns
     -------
@@ -345,12 +512,13 @@ def natural_modes(system: ModalSystem, omega_range: tuple[float, float], *, anch
     edges = np.concatenate([[lo], 0.5 * (grid[1:] + grid[:-1]), [hi]])
     found: list[tuple[complex, NaturalMode]] = []
     for a, c_lo, c_hi in zip(grid, edges[:-1], edges[1:]):
-        lam, vec, _, _, n = _eig(system, max(a, 1e-6))
-        for j in np.flatnonzero((lam.imag > 0) & (lam.imag >= c_lo) & (lam.imag <= c_hi)):
-            z = np.abs(vec[:, j]) ** 2
-            if z[:n].sum() < UNCOUPLED_SHARE * z.sum():  # a tank-mode combination the ship does not feel
+        q = _quadratic(system, max(a, 1e-6))
+        lam, vectors = _anchor_eigenpairs(q, c_lo, c_hi, dense)
+        for lam_j, vec in zip(lam, vectors):
+            z = np.abs(vec) ** 2
+            if z[:q.n].sum() < UNCOUPLED_SHARE * z.sum():  # a tank-mode combination the ship does not feel
                 continue
-            mode = _iterate(system, lam[j], rtol, max_iterations)
+            mode = _iterate(system, lam_j, rtol, max_iterations, dense)
             if mode is None:
                 continue
             lam_k, m = mode
@@ -362,28 +530,61 @@ def natural_modes(system: ModalSystem, omega_range: tuple[float, float], *, anch
     return sorted((m for _, m in found), key=lambda m: m.damped_omega)
 
 
-def _iterate(system: ModalSystem, lam0: complex, rtol: float, max_iterations: int):
+def _anchor_eigenpairs(q: _Quadratic, low: float, high: float, dense: bool):
+    """Return the eigenvalues with damped frequency in [``low``, ``high``] (> 0) and their vectors z (N,).
+
+    All eigenvalues of the companion matrix; the vectors of those in the window by one step of
+    structured inverse iteration each (:func:`_shifted_solve`, shifted to the eigenvalue, which
+    is exact to round-off: the other eigenvectors' components shrink by that round-off over their
+    distance) or, with ``dense`` or where that is singular, from the dense eigendecomposition.
+    """
+    comp = _companion(q)
+    if not dense:
+        lam = np.linalg.eigvals(comp)
+        keep = np.flatnonzero((lam.imag > 0) & (lam.imag >= low) & (lam.imag <= high))
+        start = _start(q)
+        try:
+            vectors = [_shifted_solve(q, lam[j], start, lam[j] * start)[0] for j in keep]
+            if all(np.isfinite(v).all() for v in vectors):
+                return lam[keep], vectors
+        except np.linalg.LinAlgError:
+            pass
+    lam, vec = np.linalg.eig(comp)
+    keep = np.flatnonzero((lam.imag > 0) & (lam.imag >= low) & (lam.imag <= high))
+    return lam[keep], [vec[: comp.shape[0] // 2, j] for j in keep]
+
+
+def _iterate(system: ModalSystem, lam0: complex, rtol: float, max_iterations: int, dense: bool):
     """Return the fixed point omega_e = Im(lambda(omega_e)) for the eigenvalue that continues ``lam0``.
 
     By secant steps on f(omega_e) = Im(lambda(omega_e)) - omega_e once two iterates exist (the
     plain fixed point converges only linearly where the added mass varies fast, e.g. heave and
-    pitch).
+    pitch). At each trial frequency the eigenvalue nearest the previous one (``lam0`` first) is
+    taken: by :func:`_nearest`, or with ``dense`` (or where that fails) from all eigenvalues of the
+    companion matrix.
     """
     target = lam0
     x_prev = f_prev = None
     omega_e = lam0.imag
     for it in range(1, max_iterations + 1):
-        comp, scale, labels, n = _pencil(system, omega_e)
-        lam = np.linalg.eigvals(comp)
-        cand = np.flatnonzero(lam.imag > 0)
-        if cand.size == 0:
-            return None
-        target = lam[cand[int(np.argmin(np.abs(lam[cand] - target)))]]
+        q = _quadratic(system, omega_e)
+        pair = None if dense else _nearest(q, target)
+        if pair is None:
+            comp = _companion(q)
+            lam = np.linalg.eigvals(comp)
+            cand = np.flatnonzero(lam.imag > 0)
+            if cand.size == 0:
+                return None
+            target = lam[cand[int(np.argmin(np.abs(lam[cand] - target)))]]
+        else:
+            target, z = pair
         f = target.imag - omega_e
         if abs(f) <= rtol * abs(target):
+            if pair is not None:
+                return target, _describe(system, target, z, q.scale, q.labels, q.n, it)
             lam, vec = np.linalg.eig(comp)
             j = int(np.argmin(np.abs(lam - target)))
-            return lam[j], _describe(system, lam[j], vec[: comp.shape[0] // 2, j], scale, labels, n, it)
+            return lam[j], _describe(system, lam[j], vec[: comp.shape[0] // 2, j], q.scale, q.labels, q.n, it)
         step = target.imag
         if f_prev is not None and f != f_prev:
             secant = omega_e - f * (omega_e - x_prev) / (f - f_prev)
