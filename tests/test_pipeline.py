@@ -74,7 +74,8 @@ def test_repeated_run_rewrites_nothing(finished):
 
 def test_sigkill_then_resume_equals_uninterrupted(finished, tmp_path):
     out = tmp_path / "killed"
-    cmd = [sys.executable, "-m", "offload.cli.main", "run", str(CASE), "--out", str(out), "--quiet"]
+    # one process, as the resumed run and the reference (local workers run one BLAS thread each)
+    cmd = [sys.executable, "-m", "offload.cli.main", "run", str(CASE), "--out", str(out), "--quiet", "--workers", "1"]
     proc = subprocess.Popen(cmd, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     cached: list[Path] = []
     deadline = time.time() + 300
@@ -167,3 +168,19 @@ def test_operability_tables_match_the_headline(finished):
     for p in moor["pretensions"]:  # no segment carries more than the fairlead (tests/mooring: the exact factor)
         bound = moor["line_strength"]["weakest_segment_mbl_N"] / p["fairlead_tension_N"]
         assert bound <= p["safety_factor_at_zero_offset"] <= 1.2 * bound
+
+
+def test_local_workers_give_the_same_results(finished, tmp_path):
+    # two worker processes share the BEM frequencies: the same results to round-off (one BLAS thread
+    # each instead of this process's; measured 1e-15 of the coefficients on MPLS20), 1e-9 asserted
+    out = tmp_path / "workers"
+    run_case(load_case(CASE), out, progress=False, log=lambda *_: None, workers=2)
+    for name in ("relative_tandem.nc", "seakeeping_carrier.nc", "transfer_tandem.nc"):
+        a, b = read_dataset(finished / name), read_dataset(out / name)
+        for v in ("relative_motion", "rao", "added_mass"):
+            if v in a:
+                x, y = a[v].values, b[v].values
+                assert np.abs(x - y).max() <= 1e-9 * np.abs(x).max(), (name, v)
+    sa = json.loads((finished / "summary.json").read_text())
+    sb = json.loads((out / "summary.json").read_text())
+    assert sb["operability_percent"] == pytest.approx(sa["operability_percent"], abs=1e-6)

@@ -376,9 +376,10 @@ def stage_transfer(ctx: RunContext) -> dict:
 
     summary = {}
     done = {}
-    if ctx.executor is None:  # every arrangement's exterior, frequency by frequency: shared hull blocks
+    local = getattr(ctx.executor, "keeps_tasks", False)  # local workers: a frequency's arrangements together
+    if ctx.executor is None or local:  # every arrangement's exterior, frequency by frequency: shared hull blocks
         blocks = _quiet(prefetch_transfer_exteriors, ctx.case, list(ctx.case.transfer), cache_dir=ctx.cache,
-                        progress=ctx.progress)
+                        progress=ctx.progress, executor=ctx.executor)
         if blocks is not None and blocks.computed:
             ctx.log(f"[transfer] exteriors of all arrangements frequency by frequency: {blocks.computed} hull "
                     f"self blocks computed, {blocks.reused} reused")
@@ -673,7 +674,7 @@ def stage_connected_slow_drift(ctx: RunContext, mooring_drift: xr.Dataset) -> di
 
 
 def run_case(case: Case, out: str | Path, *, progress: bool = True, log=LOG.info,
-             executor: Executor | None = None) -> dict:
+             executor: Executor | None = None, workers: int | None = 1) -> dict:
     """Run every stage of ``case`` into folder ``out``; return the summary (also ``summary.json``).
 
     The case is validated as a whole first (:func:`offload.studies.validation.validate_case`). A
@@ -692,7 +693,12 @@ def run_case(case: Case, out: str | Path, *, progress: bool = True, log=LOG.info
     executor : Executor | None, optional
         Solves the BEM frequencies of the seakeeping and transfer stages on a cluster (e.g.
         :func:`offload.cluster.cluster_executor`), with the same results and cache
-        (docs/cluster.md); None (default) solves them in this process.
+        (docs/cluster.md); None (default) solves them on this machine.
+    workers : int | None, optional
+        Without ``executor``: the worker processes on this machine that share the seakeeping and
+        transfer stages' BEM frequencies (:class:`offload.bem.local_workers.LocalWorkers`, the same
+        results to round-off); None: one per core, as many as the memory holds one frequency each
+        (:func:`offload.bem.local_workers.worker_count`); 1 (default): this process alone.
 
     Returns
     -------
@@ -705,14 +711,32 @@ def run_case(case: Case, out: str | Path, *, progress: bool = True, log=LOG.info
     InputErrors
         If the case fails the validation (every problem listed).
     """
+    from offload.bem.local_workers import LocalWorkers, worker_count
     from offload.studies.validation import validate_case
+
+    validation = validate_case(case, run=True)  # every cheap check of the whole case, before any stage
+    local = None
+    if executor is None and workers != 1:
+        count = min(worker_count(workers, validation.peak_memory_bytes), case.omega.size)
+        if count > 1:
+            local = LocalWorkers(count)
+            log(f"[workers] the BEM frequencies on {count} local worker processes")
+    ctx = RunContext(case=case, out=Path(out), progress=progress, log=log, executor=executor or local)
+    try:
+        return _run_stages(ctx, local)
+    finally:
+        if local is not None:
+            local.shutdown(cancel_futures=True)
+
+
+def _run_stages(ctx: RunContext, local) -> dict:
+    """Run the stages of :func:`run_case` (``local``: its worker processes, stopped after the transfer stage)."""
     from offload.report.attention import attention
     from offload.report.html import write_report
 
-    validate_case(case, run=True)  # every cheap check of the whole case, before any stage
-    ctx = RunContext(case=case, out=Path(out), progress=progress, log=log, executor=executor)
-    ctx.out.mkdir(parents=True, exist_ok=True)
+    case, log = ctx.case, ctx.log
     seconds: dict[str, float] = {}
+    ctx.out.mkdir(parents=True, exist_ok=True)
 
     def timed(name: str, stage):
         t0 = time.perf_counter()
@@ -733,6 +757,9 @@ def run_case(case: Case, out: str | Path, *, progress: bool = True, log=LOG.info
         for name, study in case.transfer.items()}}
     summary["sloshing_coupling"] = timed("sloshing_coupling", stage_sloshing_coupling)
     summary["transfer"] = timed("transfer", stage_transfer)
+    if local is not None:  # the later stages' BEM (drift) runs here: the workers' memory back
+        local.shutdown()
+        ctx.executor = None
     summary["physics_checks"] += summary["transfer"].pop("physics_checks", [])
     write_json({"vessels": vessel_modes, "studies": summary["transfer"].pop("modes", {})}, ctx.out / "modes.json")
     summary["operability"] = timed("operability", stage_operability)

@@ -136,13 +136,32 @@ class Sweep:
     finish: Callable = _unchanged
 
 
+@dataclass
+class SweepsAtFrequency:
+    """Several sweeps' tasks solved at one frequency in one call (a picklable task for an executor).
+
+    ``batch(omega, calls)`` with ``calls`` [(index, extra), ...] returns [(index, result), ...]:
+    the tasks share what they hold in common (e.g. one :class:`~offload.bem.hull_blocks.HullBlocks`
+    store) where the call runs.
+    """
+
+    tasks: list
+
+    def __call__(self, omega: float, calls: list[tuple[int, tuple]]) -> list[tuple[int, object]]:
+        """Solve ``self.tasks[index](omega, *extra)`` for each call; return [(index, result), ...]."""
+        return [(i, self.tasks[i](omega, *extra)) for i, extra in calls]
+
+
 def fill_caches_by_frequency(sweeps: Sequence[Sweep], omega: Sequence[float], *, progress: bool = True,
-                             description: str = "BEM") -> None:
+                             description: str = "BEM", executor: Executor | None = None) -> None:
     """Solve every frequency of ``omega`` missing from each sweep's cache, frequency by frequency.
 
     All sweeps at one frequency, then the next: solves that share work at one frequency (hull
-    blocks, :mod:`offload.bem.hull_blocks`) find it done. Here, one after another; each result
-    is cached as it is solved, so an interrupted run resumes.
+    blocks, :mod:`offload.bem.hull_blocks`) find it done. Each result is cached as it is solved
+    (in this process), so an interrupted run resumes. With an ``executor`` each frequency of all
+    sweeps is one task (:class:`SweepsAtFrequency`), e.g. on local worker processes
+    (:class:`offload.bem.local_workers.LocalWorkers`), each sharing the blocks of its frequency:
+    the same results to round-off.
 
     Parameters
     ----------
@@ -154,8 +173,25 @@ def fill_caches_by_frequency(sweeps: Sequence[Sweep], omega: Sequence[float], *,
         Show a progress bar.
     description : str, optional
         The progress bar's label.
+    executor : Executor | None, optional
+        Where the frequencies are solved; None: here, one after another.
     """
-    for om in tqdm([float(x) for x in omega], desc=description, unit="freq", disable=not progress, leave=False):
-        for sweep in sweeps:
-            if sweep.cache.load(om) is None:
-                sweep.cache.store(om, sweep.finish(sweep.task(om, *sweep.extra(om))))
+    todo = [(om, [i for i, sw in enumerate(sweeps) if sw.cache.load(om) is None]) for om in map(float, omega)]
+    todo = [(om, missing) for om, missing in todo if missing]
+    with tqdm(total=len(todo), desc=description, unit="freq", disable=not progress, leave=False) as bar:
+        if executor is None:
+            for om, missing in todo:
+                for i in missing:
+                    sweeps[i].cache.store(om, sweeps[i].finish(sweeps[i].task(om, *sweeps[i].extra(om))))
+                bar.update()
+            return
+        batch = SweepsAtFrequency([sw.task for sw in sweeps])
+        futures = {executor.submit(batch, om, [(i, sweeps[i].extra(om)) for i in missing]): om for om, missing in todo}
+        try:
+            for future in as_completed(futures):
+                for i, result in future.result():
+                    sweeps[i].cache.store(futures[future], sweeps[i].finish(result))
+                bar.update()
+        finally:  # after a failure (or Ctrl-C) nothing keeps computing
+            for future in futures:
+                future.cancel()

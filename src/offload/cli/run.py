@@ -14,8 +14,13 @@ from offload.cli.common import load_checked_case, scheduler_option
 @click.option("--quiet", is_flag=True, help="No progress bars.")
 @click.option("--overwrite", is_flag=True,
               help="OUT holds another case's results: remove them (the BEM cache stays) instead of refusing.")
+@click.option("--workers", type=click.IntRange(min=1), default=None,
+              help="Processes on this machine sharing the BEM frequencies (same results to round-off). "
+                   "Default: one per core, as many as the memory holds one frequency each; 1: this process "
+                   "alone. Ignored with --scheduler.")
 @scheduler_option
-def run(case: str, out: str, fidelity: str | None, quiet: bool, overwrite: bool, scheduler: str | None) -> None:
+def run(case: str, out: str, fidelity: str | None, quiet: bool, overwrite: bool, workers: int | None,
+        scheduler: str | None) -> None:
     """Run the whole study of CASE (a bundled name such as mpls20, or a case file) into OUT.
 
     It writes netCDF results per stage, summary.json and report/index.html. Interrupted runs resume; a second
@@ -36,5 +41,5 @@ def run(case: str, out: str, fidelity: str | None, quiet: bool, overwrite: bool,
         with cluster_executor(scheduler) as executor:
             if executor is not None:
                 click.echo(f"[cluster] BEM frequencies on the workers of {scheduler}")
-            run_case(c, out, progress=not quiet, executor=executor)
+            run_case(c, out, progress=not quiet, executor=executor, workers=workers)
     click.echo(f"done: {out}/summary.json, {out}/report/index.html")

@@ -121,7 +121,8 @@ def _exterior_sweep(case: Case, name: str, setup: _Exterior, blocks: HullBlocks,
                              relative=True, field_points=study.gap_points, cache_dir=cache_dir, blocks=blocks)
 
 
-def prefetch_transfer_exteriors(case: Case, names, *, cache_dir=None, progress: bool = True) -> HullBlocks | None:
+def prefetch_transfer_exteriors(case: Case, names, *, cache_dir=None, progress: bool = True,
+                                executor: Executor | None = None) -> HullBlocks | None:
     """Solve the exterior problems of the transfer studies ``names`` frequency by frequency into the cache.
 
     Each hull's Green-function blocks with itself are shared between the studies' arrangements
@@ -140,12 +141,16 @@ def prefetch_transfer_exteriors(case: Case, names, *, cache_dir=None, progress: 
         Cache folder; None: the default.
     progress : bool, optional
         Show a progress bar.
+    executor : Executor | None, optional
+        Solves each frequency of all arrangements as one task
+        (:func:`offload.bem.sweep.fill_caches_by_frequency`), e.g. local worker processes
+        (:class:`offload.bem.local_workers.LocalWorkers`); None: here.
 
     Returns
     -------
     HullBlocks | None
-        The block store (its counts of blocks computed and reused), or None when nothing was
-        done.
+        The block store (its counts of blocks computed and reused; zero when an executor
+        solved them), or None when nothing was done.
     """
     if case.levers.interpolation_tolerance is not None:
         return None
@@ -158,7 +163,8 @@ def prefetch_transfer_exteriors(case: Case, names, *, cache_dir=None, progress: 
     blocks = FactorisedHullBlocks() if case.levers.iterative_arrangements else HullBlocks()
     sweeps = [_exterior_sweep(case, n, _exterior_setup(case, n, models), blocks, cache_dir)
               for n in arrangements.values()]
-    fill_caches_by_frequency(sweeps, case.omega, progress=progress, description="BEM arrangements")
+    fill_caches_by_frequency(sweeps, case.omega, progress=progress, description="BEM arrangements",
+                             executor=executor)
     return blocks
 
 
