@@ -32,11 +32,12 @@ def suite() -> dict:
     from benchmarks.bench_pipeline import bench_pipeline
     from benchmarks.bench_study import bench_study
     from benchmarks.bench_transfer import bench_transfer
+    from benchmarks.bench_workers import bench_workers
 
     return {"fidelity": bench_fidelity, "study": bench_study, "transfer": bench_transfer, "scaling": bench_scaling,
             "profile": bench_profile, "memory": bench_memory, "deep_water": bench_deep_water,
             "interpolation": bench_interpolation, "iterative": bench_iterative, "drift": bench_drift, "pipeline": bench_pipeline, "tanks": _tanks,
-            "convergence": bench_convergence, "mooring": bench_mooring, "modes": bench_modes}
+            "convergence": bench_convergence, "mooring": bench_mooring, "modes": bench_modes, "workers": bench_workers}
 
 
 def main(argv: list[str] | None = None) -> int:
