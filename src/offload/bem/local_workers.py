@@ -57,6 +57,7 @@ class LocalWorkers(Executor):
     """
 
     keeps_tasks = True  # the stages may send whole batches (offload.pipeline)
+    single_threaded = True  # the transfer arrangements take the iterative solves (docs/bem-levers.md (g))
 
     def __init__(self, count: int):
         if int(count) < 2:

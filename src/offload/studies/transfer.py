@@ -159,8 +159,10 @@ def prefetch_transfer_exteriors(case: Case, names, *, cache_dir=None, progress: 
         return None
     vessels = sorted({v for a in arrangements for v in case.arrangements[a].positions})
     models = {v: vessel_model(case, v) for v in vessels}
-    # each hull's self-block LU shared by its arrangements at a frequency (docs/bem-levers.md (g))
-    blocks = FactorisedHullBlocks() if case.levers.iterative_arrangements else HullBlocks()
+    # each hull's self-block LU shared by its arrangements at a frequency (docs/bem-levers.md (g)): the
+    # case's lever, and always on single-threaded local workers, where it pays (1.33x with them, measured)
+    iterative = case.levers.iterative_arrangements or getattr(executor, "single_threaded", False)
+    blocks = FactorisedHullBlocks() if iterative else HullBlocks()
     sweeps = [_exterior_sweep(case, n, _exterior_setup(case, n, models), blocks, cache_dir)
               for n in arrangements.values()]
     fill_caches_by_frequency(sweeps, case.omega, progress=progress, description="BEM arrangements",
