@@ -519,15 +519,24 @@ def natural_modes(system: ModalSystem, omega_range: tuple[float, float], *, anch
             if z[:q.n].sum() < UNCOUPLED_SHARE * z.sum():  # a tank-mode combination the ship does not feel
                 continue
             mode = _iterate(system, lam_j, rtol, max_iterations, dense)
-            if mode is None:
-                continue
-            lam_k, m = mode
-            if not lo <= m.damped_omega <= hi or 1.0 - m.tank_share < UNCOUPLED_SHARE:
-                continue
-            if any(abs(lam_k - l2) <= 1e-7 * abs(lam_k) for l2, _ in found):
-                continue
-            found.append((lam_k, m))
+            if not dense and not _kept(mode, lo, hi):
+                # identical tanks make clusters of nearly equal eigenvalues, of which only one
+                # combination moves the ships: the fast path's inverse iteration can settle on one
+                # the ships do not feel (the MPLS20 tandem's tank mode at 0.907 rad/s was lost so);
+                # the candidate again by the dense path, the reference
+                mode = _iterate(system, lam_j, rtol, max_iterations, True)
+            if _kept(mode, lo, hi) and not any(abs(mode[0] - l2) <= 1e-7 * abs(mode[0]) for l2, _ in found):
+                found.append(mode)
     return sorted((m for _, m in found), key=lambda m: m.damped_omega)
+
+
+def _kept(mode, low: float, high: float) -> bool:
+    """Return True if ``mode`` (lambda, NaturalMode) is one to keep.
+
+    Found, its damped frequency in [low, high] and felt by the ships (not a combination of tank
+    modes alone).
+    """
+    return mode is not None and low <= mode[1].damped_omega <= high and 1.0 - mode[1].tank_share >= UNCOUPLED_SHARE
 
 
 def _anchor_eigenpairs(q: _Quadratic, low: float, high: float, dense: bool):
