@@ -28,7 +28,7 @@ of Newman 1977, Marine Hydrodynamics, sect. 6.19: the coefficients are taken at 
 frequency). At each trial frequency of that iteration only the one eigenvalue is needed, the one
 nearest the previous: it is found by structured inverse iteration (:func:`_nearest`: the companion
 matrix never formed, the tank oscillators eliminated onto the ship's dofs), the dense eigensolver
-only where that fails (``dense=True`` uses it throughout: the reference, equal to round-off,
+only where that fails or ends on a mode the ships do not feel (``dense=True`` uses it throughout: the reference, equal to round-off,
 tests/motions/test_modes.py, benchmarks/bench_modes.py).
 
 Reported per mode: the undamped natural frequency |lambda| [rad/s] (for a mass-spring-damper
