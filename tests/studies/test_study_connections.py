@@ -175,6 +175,31 @@ def test_bundled_side_by_side_with_fenders_and_lines():
         connection_matrices(elements, bodies, positions, dynamic_amplitudes={lift.name: 1.01 * lift.slack_amplitude})
 
 
+def _hawser_system(**turret):
+    """The bundled tandem_hawser with the lng50 carrier (``turret_pretension=``: the study's turret, None
+    none; not given: the case's): its bodies, loaded conditions, connections, dof names and a constant
+    synthetic added mass (per vessel 6 % of the mass in surge, 80 % in sway, 100 % in heave, parts of
+    the inertias)."""
+    from offload.motions.multi_body import system_dofs
+
+    case = load_case("mpls20")
+    name = "tandem_hawser"
+    transfer = dict(case.transfer)
+    transfer[name] = dataclasses.replace(case.transfer[name], conditions={"flng": ["operating"], "lngc": ["lng50"]},
+                                         **turret)
+    case = dataclasses.replace(case, transfer=transfer)
+    bodies = list(case.arrangements[case.transfer[name].arrangement].positions)
+    loaded = {v: [loaded_condition(case, vessel_model(case, v), case.transfer[name].conditions[v][0])] for v in bodies}
+    links = study_connections(case, name, loaded)
+    A = np.zeros((12, 12))
+    for j, v in enumerate(bodies):
+        lc = loaded[v][0]
+        m, inertia = lc.total_mass, np.diag(lc.mass_matrix())[3:]
+        A[6 * j:6 * j + 6, 6 * j:6 * j + 6] = np.diag([0.06 * m, 0.8 * m, m, 0.2 * inertia[0], inertia[1],
+                                                       0.5 * inertia[2]])
+    return bodies, loaded, links, system_dofs(bodies), A
+
+
 @pytest.mark.parametrize("turret", [None, 1.72e6])
 def test_bundled_hawser_low_frequency_modes_where_the_mass_spring_estimate_puts_them(turret):
     """The bundled tandem_hawser (lng50), its hawser as the study linearises it, the loaded
@@ -188,27 +213,11 @@ def test_bundled_hawser_low_frequency_modes_where_the_mass_spring_estimate_puts_
     import xarray as xr
 
     from offload.motions.condition_matrices import condition_matrices
-    from offload.motions.multi_body import system_dofs
     from offload.motions.tank_terms import tank_liquid_mass
     from offload.studies.seakeeping import system_modes
 
-    case = load_case("mpls20")
-    name = "tandem_hawser"
-    transfer = dict(case.transfer)
-    transfer[name] = dataclasses.replace(case.transfer[name], turret_pretension=turret,
-                                         conditions={"flng": ["operating"], "lngc": ["lng50"]})
-    case = dataclasses.replace(case, transfer=transfer)
-    bodies = list(case.arrangements[case.transfer[name].arrangement].positions)
-    loaded = {v: [loaded_condition(case, vessel_model(case, v), case.transfer[name].conditions[v][0])] for v in bodies}
-    links = study_connections(case, name, loaded)
-    names = system_dofs(bodies)
+    bodies, loaded, links, names, A = _hawser_system(turret_pretension=turret)
     w = np.linspace(0.1, 1.6, 6)
-    A = np.zeros((12, 12))
-    for j, v in enumerate(bodies):
-        lc = loaded[v][0]
-        m, inertia = lc.total_mass, np.diag(lc.mass_matrix())[3:]
-        A[6 * j:6 * j + 6, 6 * j:6 * j + 6] = np.diag([0.06 * m, 0.8 * m, m, 0.2 * inertia[0], inertia[1],
-                                                       0.5 * inertia[2]])
     ext = xr.Dataset({"added_mass": (("omega", "influenced_dof", "radiating_dof"), np.repeat(A[None], w.size, 0)),
                       "radiation_damping": (("omega", "influenced_dof", "radiating_dof"), np.zeros((w.size, 12, 12)))},
                      coords={"omega": w, "influenced_dof": names, "radiating_dof": names})
@@ -271,25 +280,10 @@ def test_hawser_system_modes_equal_the_dense_eigenproblem():
 
     from offload.motions.condition_matrices import condition_matrices
     from offload.motions.modes import natural_modes
-    from offload.motions.multi_body import system_dofs
     from offload.studies.seakeeping import system_modes
 
-    case = load_case("mpls20")
-    name = "tandem_hawser"
-    transfer = dict(case.transfer)
-    transfer[name] = dataclasses.replace(case.transfer[name], conditions={"flng": ["operating"], "lngc": ["lng50"]})
-    case = dataclasses.replace(case, transfer=transfer)
-    bodies = list(case.arrangements[case.transfer[name].arrangement].positions)
-    loaded = {v: [loaded_condition(case, vessel_model(case, v), case.transfer[name].conditions[v][0])] for v in bodies}
-    links = study_connections(case, name, loaded)
-    names = system_dofs(bodies)
+    bodies, loaded, links, names, A = _hawser_system()
     w = np.linspace(0.1, 1.6, 16)
-    A = np.zeros((12, 12))
-    for j, v in enumerate(bodies):
-        lc = loaded[v][0]
-        m, inertia = lc.total_mass, np.diag(lc.mass_matrix())[3:]
-        A[6 * j:6 * j + 6, 6 * j:6 * j + 6] = np.diag([0.06 * m, 0.8 * m, m, 0.2 * inertia[0], inertia[1],
-                                                       0.5 * inertia[2]])
     dims = ("omega", "influenced_dof", "radiating_dof")
     ext = xr.Dataset({"added_mass": (dims, np.array([A / (1 + x**2) for x in w])),
                       "radiation_damping": (dims, np.array([0.05 * A * x**2 * np.exp(-(x**2)) for x in w]))},
