@@ -82,3 +82,45 @@ def test_worker_count_is_bounded_by_cores_and_memory():
     assert worker_count(4, 1 * gib, cores=2, memory=24 * gib) == 4  # asked for
     assert worker_count(4, 7 * gib, cores=2, memory=24 * gib) == 2  # 19.2 GiB hold two
     assert worker_count(None, 100 * gib, cores=8, memory=24 * gib) == 1  # never below one
+
+
+_PARENT = """
+import os, sys, time
+from offload.bem.local_workers import LocalWorkers
+pool = LocalWorkers(2)
+pids = [pool.submit(os.getpid).result() for _ in range(4)]
+print(" ".join(map(str, sorted(set(pids)))), flush=True)
+time.sleep(60)
+"""
+
+
+def test_workers_end_when_their_parent_is_killed():
+    # a parent killed by SIGKILL does not close the task queues: each worker watches it and ends
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    proc = subprocess.Popen([sys.executable, "-c", _PARENT], stdout=subprocess.PIPE, text=True)
+    try:
+        pids = [int(p) for p in proc.stdout.readline().split()]
+        assert pids
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        deadline = time.time() + 20
+        alive = pids
+        while alive and time.time() < deadline:
+            time.sleep(0.2)
+            alive = [p for p in pids if _running(p)]
+        assert not alive, f"workers {alive} outlived their parent"
+    finally:
+        proc.kill()
+
+
+def _running(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    with open(f"/proc/{pid}/stat") as f:  # a zombie has ended
+        return f.read().split(")")[-1].split()[0] != "Z"

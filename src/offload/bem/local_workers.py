@@ -32,6 +32,27 @@ WORKER_THREADS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 _KEPT: dict = {}
 
 
+#: Seconds between a worker's checks that the process that started it is still there.
+PARENT_CHECK_SECONDS = 1.0
+
+
+def _follow_parent(parent: int) -> None:
+    """Start a thread that ends this worker when ``parent`` is gone (e.g. killed: SIGKILL).
+
+    A killed parent does not close the workers' task queues, so they would wait for tasks forever
+    with one frequency's memory each.
+    """
+    import threading
+    import time
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(PARENT_CHECK_SECONDS)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="follow-parent", daemon=True).start()
+
+
 def _call(token: str, payload: bytes, *args):
     if token not in _KEPT:
         if not _KEPT:
@@ -65,7 +86,8 @@ class LocalWorkers(Executor):
         self.count = int(count)
         self._saved = {k: os.environ.get(k) for k in WORKER_THREADS}
         os.environ.update({k: "1" for k in WORKER_THREADS})  # inherited by the workers when spawned
-        self._pool = ProcessPoolExecutor(self.count, mp_context=multiprocessing.get_context("spawn"))
+        self._pool = ProcessPoolExecutor(self.count, mp_context=multiprocessing.get_context("spawn"),
+                                         initializer=_follow_parent, initargs=(os.getpid(),))
         self._tokens: dict[int, tuple[str, bytes, object]] = {}
 
     def submit(self, fn, /, *args, **kwargs) -> Future:
