@@ -176,17 +176,17 @@ def fill_caches_by_frequency(sweeps: Sequence[Sweep], omega: Sequence[float], *,
     executor : Executor | None, optional
         Where the frequencies are solved; None: here, one after another.
     """
-    todo = [(om, [i for i, sw in enumerate(sweeps) if sw.cache.load(om) is None]) for om in map(float, omega)]
-    todo = [(om, missing) for om, missing in todo if missing]
-    with tqdm(total=len(todo), desc=description, unit="freq", disable=not progress, leave=False) as bar:
+    pending = [(om, [i for i, sw in enumerate(sweeps) if sw.cache.load(om) is None]) for om in map(float, omega)]
+    pending = [(om, missing) for om, missing in pending if missing]
+    with tqdm(total=len(pending), desc=description, unit="freq", disable=not progress, leave=False) as bar:
         if executor is None:
-            for om, missing in todo:
+            for om, missing in pending:
                 for i in missing:
                     sweeps[i].cache.store(om, sweeps[i].finish(sweeps[i].task(om, *sweeps[i].extra(om))))
                 bar.update()
             return
         batch = SweepsAtFrequency([sw.task for sw in sweeps])
-        futures = {executor.submit(batch, om, [(i, sweeps[i].extra(om)) for i in missing]): om for om, missing in todo}
+        futures = {executor.submit(batch, om, [(i, sweeps[i].extra(om)) for i in missing]): om for om, missing in pending}
         try:
             for future in as_completed(futures):
                 for i, result in future.result():
