@@ -698,7 +698,7 @@ def run_case(case: Case, out: str | Path, *, progress: bool = True, log=LOG.info
         Without ``executor``: the worker processes on this machine that share the seakeeping and
         transfer stages' BEM frequencies (:class:`offload.bem.local_workers.LocalWorkers`, the same
         results to round-off); None: one per core, as many as the memory holds one frequency each
-        (:func:`offload.bem.local_workers.worker_count`); 1 (default): this process alone.
+        (:func:`offload.studies.workers.run_workers`); 1 (default): this process alone.
 
     Returns
     -------
@@ -711,16 +711,13 @@ def run_case(case: Case, out: str | Path, *, progress: bool = True, log=LOG.info
     InputErrors
         If the case fails the validation (every problem listed).
     """
-    from offload.bem.local_workers import LocalWorkers, worker_count
     from offload.studies.validation import validate_case
+    from offload.studies.workers import run_workers
 
     validation = validate_case(case, run=True)  # every cheap check of the whole case, before any stage
-    local = None
-    if executor is None and workers != 1:
-        count = min(worker_count(workers, validation.peak_memory_bytes), case.omega.size)
-        if count > 1:
-            local = LocalWorkers(count)
-            log(f"[workers] the BEM frequencies on {count} local worker processes")
+    local = None if executor is not None else run_workers(workers, validation.peak_memory_bytes, case.omega.size)
+    if local is not None:
+        log(f"[workers] the BEM frequencies on {local.count} local worker processes")
     ctx = RunContext(case=case, out=Path(out), progress=progress, log=log, executor=executor or local)
     try:
         return _run_stages(ctx, local)
