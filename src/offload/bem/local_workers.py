@@ -2,17 +2,18 @@
 
 One process with two BLAS and OpenMP threads leaves much of the second core idle during a
 frequency (the Python parts of the assembly, the single-threaded steps of the solves); two
-single-threaded processes, each solving its own frequencies, keep both busy: the standard MPLS20
-transfer arrangements took 137 s instead of 274 s for four frequencies (benchmarks/README.md).
-The results are the same to round-off (a different BLAS thread count rounds differently,
-1e-15 of the coefficients measured; docs/cluster.md).
+single-threaded processes, each solving its own frequencies, keep both busy: the four standard
+MPLS20 transfer arrangements at four frequencies took 132.5 s instead of 151.1 s on the idle machine,
+113.6 s with the iterative solves the workers take (benchmarks/README.md, `workers`). The results are
+the same to round-off (a different BLAS thread count rounds differently, 3e-15 of the coefficients
+measured; docs/cluster.md).
 
 A task (a :class:`~offload.bem.sweep.FrequencyTask`, or several sweeps' at one frequency) is
 pickled once and kept by each worker the first time it runs there, so its heavy objects
 (Capytaine systems, block stores) are built once per worker, not per frequency. The workers are
 spawned, not forked (a fork would copy this process's OpenMP and BLAS thread pools), with one
-thread each (:data:`WORKER_THREADS`, numba's set in the worker); their number is bounded by the memory one frequency needs
-(:func:`worker_count`).
+thread each (:data:`WORKER_THREADS`, numba's set in the worker), and end when the process that
+started them is gone; their number is bounded by the memory one frequency needs (:func:`worker_count`).
 """
 
 from __future__ import annotations
@@ -67,9 +68,9 @@ class LocalWorkers(Executor):
     """``count`` worker processes on this machine, an executor whose workers keep the tasks they are sent.
 
     ``submit(task, *args)`` runs ``task(*args)`` in a worker; ``task`` is pickled once (per
-    object) and sent with each call until every worker can be assumed to hold it (it is sent
-    with every call: a worker that has it ignores it; the payload is the task's plain inputs,
-    meshes and settings, tens of kB to a few MB). Use as a context manager.
+    object) and sent with every call, and a worker that holds it already ignores the copy (the
+    payload is the task's plain inputs, meshes and settings: 0.27 MB for the four standard MPLS20
+    arrangements). Use as a context manager.
 
     Parameters
     ----------
