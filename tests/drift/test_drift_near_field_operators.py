@@ -26,6 +26,8 @@ from __future__ import annotations
 import logging
 
 import capytaine as cpt
+import weakref
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -185,6 +187,7 @@ def _every_row(monkeypatch, solver, result):
     """The operators with every hull row built (the reflection refused)."""
     with monkeypatch.context() as m:
         m.setattr(near_field, "_reflection", lambda *args: None)
+        m.setattr(near_field, "_GEOMETRY", weakref.WeakKeyDictionary())  # not the memo of the reflected rows
         return flow_operators(solver, result)
 
 

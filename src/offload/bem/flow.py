@@ -107,8 +107,11 @@ def source_potential_operator(solver, points: np.ndarray, sources, gf: dict) -> 
     (n, m) matrix of the Green function's source integrals over the panels ``sources`` at
     ``points`` (n, 3) [m] (Capytaine's S matrix with points as rows).
     """
-    # np.array: above 500 points Capytaine returns a LazyMatrix that rebuilds its rows on every product
-    return np.array(solver.engine.build_S_matrix(points, sources, **gf))
+    # the Green function's own evaluate, as Capytaine's build_S_matrix does row by row: that one
+    # copies the mesh (mesh.merged()) and so recomputes its panel geometry in Python loops on every
+    # call, and above 500 points returns a LazyMatrix that rebuilds its rows on every product
+    S, _ = solver.engine.green_function.evaluate(np.asarray(points, float), sources, **gf)
+    return np.asarray(S)
 
 
 def radiation_and_incident_flow(bodies: Sequence, env, omega: float, wave_direction: Sequence[float]):

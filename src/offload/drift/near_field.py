@@ -46,6 +46,7 @@ symmetric mesh, and every result of that frequency reuses them
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -65,15 +66,25 @@ _ROTATIONS = ("Roll", "Pitch", "Yaw")
 _TRANSLATIONS = ("Surge", "Sway", "Heave")
 
 
+# Capytaine computes a new mesh's panel centres, areas and radii in Python loops over the faces
+# (about 0.2 s each on the standard FLNG): a body's plain mesh and its flow geometry are built once
+# per mesh object, not per result and frequency (docs/bem-levers.md (i))
+_PLAIN: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+_GEOMETRY: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
 def _plain_mesh(mesh):
     """Return the full plain mesh.
 
     A symmetric one's exact mirror (Capytaine's ``merged()`` stores mirrored triangles with the
     repeated vertex in another slot and integrates them differently, 0.2-0.4 % at 8 m;
-    docs/geometry.md), in the panel order of the symmetric solve's sources.
+    docs/geometry.md), in the panel order of the symmetric solve's sources. The same object for
+    the same ``mesh`` (its panel geometry computed once).
     """
-    full = exact_full_mesh(mesh)
-    return full.merged() if hasattr(full, "merged") else full  # other symmetries: Capytaine's
+    if mesh not in _PLAIN:
+        full = exact_full_mesh(mesh)
+        _PLAIN[mesh] = full.merged() if hasattr(full, "merged") else full  # other symmetries: Capytaine's
+    return _PLAIN[mesh]
 
 
 def waterline_edges(mesh, tol: float = 1e-6) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -274,9 +285,44 @@ def flow_operators(solver, result) -> FlowOperators:
         The operators, shared by every result solved there.
     """
     body = result.problem.body
-    full = _plain_mesh(body.mesh_including_lid)
+    g = _flow_geometry(body)
+    gf = green_parameters(result)
+    gradient = source_velocity_operator(solver, g.rows, g.sources, gf)
+    S_wl = source_potential_operator(solver, g.distinct, g.sources, gf)
+    s, e, nw = g.starts, g.ends, g.normals
+    if g.reflection is not None:
+        s, e, nw = (np.concatenate([s, s * g.reflection]), np.concatenate([e, e * g.reflection]),
+                    np.concatenate([nw, nw * g.reflection[:2]]))
+    return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
+                         water_depth=float(result.water_depth), free_surface=float(result.free_surface),
+                         columns=g.columns, reflection=g.reflection, gradient=gradient, waterline_starts=s,
+                         waterline_ends=e, waterline_normals=nw, waterline_points=_simpson_points(s, e),
+                         waterline_potential=S_wl, waterline_index=g.index)
+
+
+@dataclass(frozen=True)
+class _FlowGeometry:
+    """What :func:`flow_operators` needs of a body at every frequency: its rows, sources and waterline."""
+
+    columns: np.ndarray
+    reflection: np.ndarray | None
+    sources: object  # Capytaine Mesh: the hull and lid faces in the order of ``columns``
+    rows: object  # Capytaine Mesh: the hull faces of the rows
+    starts: np.ndarray
+    ends: np.ndarray
+    normals: np.ndarray
+    distinct: np.ndarray
+    index: np.ndarray
+
+
+def _flow_geometry(body) -> _FlowGeometry:
+    """Return the :class:`_FlowGeometry` of ``body`` (:func:`flow_operators`), once per joined mesh."""
+    key = body.mesh_including_lid
+    if key in _GEOMETRY:
+        return _GEOMETRY[key]
+    full = _plain_mesh(key)
     mask = np.asarray(body.hull_mask)
-    reflection = _reflection(body.mesh_including_lid, mask)
+    reflection = _reflection(key, mask)
     part = mask if reflection is None else mask[:mask.size // 2]
     order = np.concatenate([np.flatnonzero(part), np.flatnonzero(~part)])
     columns = order if reflection is None else np.concatenate([order, order + part.size])
@@ -285,17 +331,8 @@ def flow_operators(solver, result) -> FlowOperators:
     s, e, nw = waterline_edges(rows)
     # an edge's start is its neighbour's end: evaluate each distinct point once
     distinct, index = np.unique(_simpson_points(s, e), axis=0, return_inverse=True)
-    gf = green_parameters(result)
-    gradient = source_velocity_operator(solver, rows, sources, gf)
-    S_wl = source_potential_operator(solver, distinct, sources, gf)
-    if reflection is not None:
-        s, e, nw = (np.concatenate([s, s * reflection]), np.concatenate([e, e * reflection]),
-                    np.concatenate([nw, nw * reflection[:2]]))
-    return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
-                         water_depth=float(result.water_depth), free_surface=float(result.free_surface),
-                         columns=columns, reflection=reflection, gradient=gradient, waterline_starts=s,
-                         waterline_ends=e, waterline_normals=nw, waterline_points=_simpson_points(s, e),
-                         waterline_potential=S_wl, waterline_index=index.ravel())
+    _GEOMETRY[key] = _FlowGeometry(columns, reflection, sources, rows, s, e, nw, distinct, index.ravel())
+    return _GEOMETRY[key]
 
 
 def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion: dict[str, complex] | None = None,
