@@ -23,7 +23,7 @@ def test_stage_writes_the_slow_drift_files_and_figure(tmp_path, monkeypatch):
     fake = synthetic_drift(case)
     asked = []
 
-    def drift_database(case_, vessel, conditions, seakeeping, headings, *, near_field, progress):
+    def drift_database(case_, vessel, conditions, seakeeping, headings, *, near_field, progress, cache_dir, executor):
         import xarray as xr
 
         asked.append((vessel, list(conditions), near_field))

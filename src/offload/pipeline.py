@@ -564,7 +564,8 @@ def stage_mooring_and_drift(ctx: RunContext) -> dict:
         return {}
     vessel = cfg["vessel"]
     sea = ctx.seakeeping[vessel]
-    drift = ctx.nc_stage(f"drift_{vessel}", lambda: mean_drift_database(ctx.case, sea, progress=ctx.progress))
+    drift = ctx.nc_stage(f"drift_{vessel}", lambda: mean_drift_database(ctx.case, sea, progress=ctx.progress,
+                                                                               cache_dir=ctx.cache, executor=ctx.executor))
     result = mooring_and_drift(ctx.case, sea, drift)
     hs, t0, zeta = cfg["hs_m"], cfg["t0_s"], cfg["damping_ratio"]
     plot_slow_drift_spectra(result.mu, result.force_spectrum, result.response_spectra,
@@ -643,7 +644,8 @@ def stage_connected_slow_drift(ctx: RunContext, mooring_drift: xr.Dataset) -> di
     drifts = {(cfg["vessel"], cfg["condition"]): mooring_drift}
     for v, conds in drift_conditions(ctx.case).items():
         ds = ctx.nc_stage(f"drift_{v}_connected", lambda v=v, conds=conds: drift_database(
-            ctx.case, v, conds, ctx.seakeeping[v], (HEADING,), near_field=False, progress=ctx.progress))
+            ctx.case, v, conds, ctx.seakeeping[v], (HEADING,), near_field=False, progress=ctx.progress,
+            cache_dir=ctx.cache, executor=ctx.executor))
         drifts.update({(v, c): ds.sel(condition=c) for c in conds})
     out = {}
     for name in names:
@@ -691,12 +693,12 @@ def run_case(case: Case, out: str | Path, *, progress: bool = True, log=LOG.info
     log
         Called with one line per stage event.
     executor : Executor | None, optional
-        Solves the BEM frequencies of the seakeeping and transfer stages on a cluster (e.g.
+        Solves the BEM frequencies of the seakeeping, transfer and drift stages on a cluster (e.g.
         :func:`offload.cluster.cluster_executor`), with the same results and cache
         (docs/cluster.md); None (default) solves them on this machine.
     workers : int | None, optional
-        Without ``executor``: the worker processes on this machine that share the seakeeping and
-        transfer stages' BEM frequencies (:class:`offload.bem.local_workers.LocalWorkers`, the same
+        Without ``executor``: the worker processes on this machine that share the seakeeping,
+        transfer and drift stages' BEM frequencies (:class:`offload.bem.local_workers.LocalWorkers`, the same
         results to round-off); None: one per core, as many as the memory holds one frequency each
         (:func:`offload.studies.workers.run_workers`); 1 (default): this process alone.
 
@@ -727,7 +729,7 @@ def run_case(case: Case, out: str | Path, *, progress: bool = True, log=LOG.info
 
 
 def _run_stages(ctx: RunContext, local) -> dict:
-    """Run the stages of :func:`run_case` (``local``: its worker processes, stopped after the transfer stage)."""
+    """Run the stages of :func:`run_case` (``local``: its worker processes, stopped after the drift stage)."""
     from offload.report.attention import attention
     from offload.report.html import write_report
 
@@ -754,14 +756,14 @@ def _run_stages(ctx: RunContext, local) -> dict:
         for name, study in case.transfer.items()}}
     summary["sloshing_coupling"] = timed("sloshing_coupling", stage_sloshing_coupling)
     summary["transfer"] = timed("transfer", stage_transfer)
-    if local is not None:  # the later stages' BEM (drift) runs here: the workers' memory back
-        local.shutdown()
-        ctx.executor = None
     summary["physics_checks"] += summary["transfer"].pop("physics_checks", [])
     write_json({"vessels": vessel_modes, "studies": summary["transfer"].pop("modes", {})}, ctx.out / "modes.json")
     summary["operability"] = timed("operability", stage_operability)
     summary["tank_damping"] = timed("tank_damping", stage_tank_damping)
     summary["mooring"] = timed("mooring_and_drift", stage_mooring_and_drift)
+    if local is not None:  # the last BEM (the drift) done: the workers' memory back
+        local.shutdown()
+        ctx.executor = None
     summary["gm_m"] = {v: {c: {"gm0": h["gm_solid_m"], "gm0_corrected": h["gm_m"]} for c, h in conds.items()}
                        for v, conds in hydro.items()}
     headline = case.report.headline_study or next(iter(summary["operability"]), None)

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import logging
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass
 from functools import cached_property
@@ -551,6 +551,89 @@ def solve_exterior(
         deep_water_omegas=out["omega"].values[uses_deep_water(out["omega"].values, env, deep_water_kh)],
     )
     return out
+
+
+@dataclass
+class DetailedTask(FrequencyTask):
+    """One frequency solved with its source strengths and reduced where it was solved (a picklable task).
+
+    ``task(omega, *extra)`` -> ``reduce(solver, results, *extra)``: Capytaine's radiation and
+    diffraction results with their source strengths (indirect method), which second-order
+    quantities such as the mean drift need (:mod:`offload.drift`) and which are too heavy to send
+    back from a worker, are turned into what the caller keeps (a dataset over a one-frequency
+    ``omega``, e.g. :func:`offload.studies.mooring_drift.drift_database`'s). ``reduce`` must be
+    picklable (a module-level function or a ``functools.partial`` of one).
+    """
+
+    bodies: list[BEMBody]
+    env: Environment
+    headings: np.ndarray
+    reduce: Callable
+
+    @cached_property
+    def solver(self) -> cpt.BEMSolver:
+        """The system's solver (:func:`system_solver`, indirect method), built once per process."""
+        return system_solver(self.bodies, self.system, "indirect")
+
+    def __call__(self, omega: float, *extra) -> xr.Dataset:
+        """Solve frequency ``omega`` [rad/s] at the true depth; return ``reduce`` of its results."""
+        results = solve_batch(self.solver, frequency_problems(self.system, self.env, omega, self.headings),
+                              keep_details=True)
+        return self.reduce(self.solver, results, *extra)
+
+
+def solve_reduced(bodies: list[BEMBody], env: Environment, omega: Sequence[float], wave_direction: Sequence[float],
+                  reduce: Callable, extra: Callable[[float], tuple], key: str, *, cache_dir=None,
+                  executor: Executor | None = None, progress: bool = True, description: str = "BEM") -> xr.Dataset:
+    """Return ``reduce`` of each frequency's detailed results (:class:`DetailedTask`), cached per frequency.
+
+    Parameters
+    ----------
+    bodies : list[BEMBody]
+        Wetted hulls in the global frame.
+    env : Environment
+        Depth, density, gravity.
+    omega : Sequence[float]
+        Frequencies [rad/s].
+    wave_direction : Sequence[float]
+        Headings [rad] of the diffraction problems.
+    reduce : Callable
+        ``reduce(solver, results, *extra(omega))`` -> that frequency's dataset (over ``omega``).
+    extra : Callable[[float], tuple]
+        The further arguments of ``reduce`` at a frequency (e.g. the RAOs there).
+    key : str
+        What else ``reduce``'s result depends on (e.g. a hash of the RAOs); the cache key joins it
+        to the bodies', the environment's and the headings'.
+    cache_dir
+        Cache root (None: the default); its ``exterior`` folder holds one file per frequency.
+    executor : Executor | None, optional
+        Solve the frequencies missing from the cache on it (as :func:`solve_exterior`).
+    progress : bool, optional
+        Show a progress bar.
+    description : str, optional
+        The bar's label.
+
+    Returns
+    -------
+    xr.Dataset
+        The frequencies' datasets joined along ``omega``, sorted.
+    """
+    w = check_frequencies(omega, env)
+    b = check_headings(wave_direction)
+    check_memory(bodies)
+    cache = FrequencyCache(cache_dir or default_cache_dir(),
+                           content_hash("detailed", exterior_key(bodies, env, b, None, "indirect"), key))
+    by_omega = {float(om): ds for om in w if (ds := cache.load(float(om))) is not None}
+    missing = [float(om) for om in sorted(w) if float(om) not in by_omega]
+    if missing:
+        task = DetailedTask(bodies, env, b, reduce)
+        solved = solve_frequencies(task, missing, [extra(om) for om in missing], executor=executor,
+                                   on_result=cache.store, progress=progress, description=description, total=len(w))
+        by_omega.update(zip(missing, solved))
+    parts = [by_omega[k].copy() for k in sorted(by_omega)]
+    for p in parts:  # the cache's key and frequency: not the joined dataset's
+        p.attrs = {}
+    return xr.concat(parts, dim="omega")
 
 
 def solve_with_details(bodies: list[BEMBody], env: Environment, omega: Sequence[float],

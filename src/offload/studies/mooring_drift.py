@@ -7,13 +7,16 @@ pretension.
 
 from __future__ import annotations
 
+from concurrent.futures import Executor
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 import xarray as xr
 
 from offload.bem.bodies import BEMBody
-from offload.bem.solve import solve_with_details
+from offload.bem.cache import content_hash
+from offload.bem.solve import solve_reduced
 from offload.case.model import Case
 from offload.conventions import at_heading
 from offload.drift.mean_drift import DRIFT_HEADINGS, irregular_mean_drift, mean_drift_from_results, unresolved_drift_share
@@ -26,12 +29,14 @@ from offload.waves.spectra import wave_spectrum
 
 def drift_database(case: Case, vessel: str, conditions: list[str], seakeeping: xr.Dataset,
                    headings: tuple[float, ...] = DRIFT_HEADINGS, *, near_field: bool = True,
-                   progress: bool = True) -> xr.Dataset:
+                   progress: bool = True, cache_dir=None, executor: Executor | None = None) -> xr.Dataset:
     """Return the mean drift of ``vessel`` alone in each of its ``conditions`` in regular waves.
 
     On the seakeeping dataset's frequencies, from ``headings``: one BEM solve of the hull with
-    source strengths (not cached) and each condition's RAOs of the dataset at exactly those
-    headings (:func:`offload.drift.mean_drift.mean_drift_from_results`).
+    source strengths per frequency, reduced where it ran to the drift of each condition's RAOs of
+    the dataset at exactly those headings (:func:`offload.drift.mean_drift.mean_drift_from_results`;
+    :func:`offload.bem.solve.solve_reduced`, cached per frequency under a key of the hull, the
+    headings and the RAOs).
 
     Parameters
     ----------
@@ -49,6 +54,10 @@ def drift_database(case: Case, vessel: str, conditions: list[str], seakeeping: x
         Also the near-field (pressure) drift; the far field always.
     progress : bool, optional
         Show a progress bar.
+    cache_dir
+        Cache folder; None: the default.
+    executor : Executor | None, optional
+        Solve the frequencies on it (e.g. the run's local workers).
 
     Returns
     -------
@@ -56,19 +65,32 @@ def drift_database(case: Case, vessel: str, conditions: list[str], seakeeping: x
         Mean drift [N/m^2, N m/m^2] over condition, omega and wave_direction.
     """
     model = vessel_model(case, vessel)
-    solver, results = solve_with_details([BEMBody(vessel, model.hull.wetted, lid_mesh=model.hull.lid)],
-                                         case.environment, seakeeping["omega"].values, list(headings),
-                                         progress=progress, description=f"BEM drift {vessel}")
-    out = []
-    for c in conditions:
-        rao = seakeeping["rao"].sel(condition=c).rename(dof="radiating_dof")
-        r = xr.concat([at_heading(rao, b) for b in headings], dim="wave_direction")
-        out.append(mean_drift_from_results(solver, results, r.assign_coords(wave_direction=list(headings)),
-                                           near_field=near_field))
-    return xr.concat(out, dim="condition").assign_coords(condition=list(conditions))
+    raos = xr.concat([seakeeping["rao"].sel(condition=c).rename(dof="radiating_dof") for c in conditions],
+                     dim="condition")
+    raos = xr.concat([at_heading(raos, b) for b in headings], dim="wave_direction").assign_coords(
+        wave_direction=list(headings), condition=list(conditions)).transpose("condition", "omega", ...)
+    w = raos["omega"].values
+    key = content_hash("mean drift", near_field, list(conditions), raos["radiating_dof"].values.astype(str).tolist(),
+                       raos.values)
+    return solve_reduced([BEMBody(vessel, model.hull.wetted, lid_mesh=model.hull.lid)], case.environment, w,
+                         list(headings), partial(_drift_at_frequency, near_field=near_field),
+                         lambda om: (raos.sel(omega=[om]),), key, cache_dir=cache_dir, executor=executor,
+                         progress=progress, description=f"BEM drift {vessel}")
 
 
-def mean_drift_database(case: Case, seakeeping: xr.Dataset, *, progress: bool = True) -> xr.Dataset:
+def _drift_at_frequency(solver, results, raos: xr.DataArray, *, near_field: bool) -> xr.Dataset:
+    """Return the mean drift of one frequency's detailed results in each condition of ``raos``.
+
+    (:func:`offload.drift.mean_drift.mean_drift_from_results`; ``raos`` over condition, omega,
+    wave_direction, radiating_dof.)
+    """
+    out = [mean_drift_from_results(solver, results, raos.sel(condition=c), near_field=near_field)
+           for c in raos["condition"].values]
+    return xr.concat(out, dim="condition").assign_coords(condition=raos["condition"].values)
+
+
+def mean_drift_database(case: Case, seakeeping: xr.Dataset, *, progress: bool = True, cache_dir=None,
+                        executor: Executor | None = None) -> xr.Dataset:
     """Return the mean drift force [N/m^2] of the ``[mooring]`` vessel in regular head and beam seas.
 
     In its condition, far and near field (:func:`drift_database`).
@@ -81,6 +103,8 @@ def mean_drift_database(case: Case, seakeeping: xr.Dataset, *, progress: bool = 
         The vessel's seakeeping dataset.
     progress : bool, optional
         Show a progress bar.
+    cache_dir, executor
+        As :func:`drift_database`.
 
     Returns
     -------
@@ -88,7 +112,8 @@ def mean_drift_database(case: Case, seakeeping: xr.Dataset, *, progress: bool = 
         Mean drift [N/m^2] over omega and wave_direction.
     """
     cfg = case.sections["mooring"]
-    return drift_database(case, cfg["vessel"], [cfg["condition"]], seakeeping, progress=progress).isel(
+    return drift_database(case, cfg["vessel"], [cfg["condition"]], seakeeping, progress=progress,
+                          cache_dir=cache_dir, executor=executor).isel(
         condition=0, drop=True)
 
 
