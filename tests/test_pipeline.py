@@ -173,14 +173,22 @@ def test_operability_tables_match_the_headline(finished):
 def test_local_workers_give_the_same_results(finished, tmp_path):
     # two worker processes share the BEM frequencies: the same results to round-off (one BLAS thread
     # each instead of this process's; measured 1e-15 of the coefficients on MPLS20), 1e-9 asserted
+    # the drift database and the operability's worst cases (each tank damping ratio) too: on the
+    # workers, each reading this run's cache
     out = tmp_path / "workers"
-    run_case(load_case(CASE), out, progress=False, log=lambda *_: None, workers=2)
-    for name in ("relative_tandem.nc", "seakeeping_carrier.nc", "transfer_tandem.nc"):
+    lines = []
+    run_case(load_case(CASE), out, progress=False, log=lines.append, workers=2)
+    worst = sorted(p.name for p in finished.glob("worst_case_*.nc"))
+    assert len(worst) >= 2  # the operability's and a tank damping ratio's
+    assert sum("on a worker" in line for line in lines) == len(worst)
+    checked = {"relative_tandem.nc": ["relative_motion"], "seakeeping_carrier.nc": ["rao", "added_mass"],
+               "transfer_tandem.nc": ["rao"], "drift_terminal.nc": ["far_field_surge", "near_field_surge"],
+               **{name: ["amplitude"] for name in worst}}
+    for name, variables in checked.items():
         a, b = read_dataset(finished / name), read_dataset(out / name)
-        for v in ("relative_motion", "rao", "added_mass"):
-            if v in a:
-                x, y = a[v].values, b[v].values
-                assert np.abs(x - y).max() <= 1e-9 * np.abs(x).max(), (name, v)
+        for v in variables:
+            x, y = a[v].values, b[v].values
+            assert x.shape == y.shape and np.abs(x - y).max() <= 1e-9 * np.abs(x).max(), (name, v)
     sa = json.loads((finished / "summary.json").read_text())
     sb = json.loads((out / "summary.json").read_text())
     assert sb["operability_percent"] == pytest.approx(sa["operability_percent"], abs=1e-6)

@@ -77,6 +77,7 @@ class RunContext:
     tables: list = field(default_factory=list)  # (section, caption, header, rows[, CSV file name])
     seakeeping: dict = field(default_factory=dict)  # vessel -> its seakeeping dataset (later stages read it)
     transfer: dict = field(default_factory=dict)  # study -> its coupled-motions dataset (the slow drift reads it)
+    pending: dict = field(default_factory=dict)  # stage name -> Future of its dataset, computed on the executor
 
     @property
     def key(self) -> str:
@@ -109,8 +110,8 @@ class RunContext:
         write_json({"key": self.key, "data": data}, path)
         return data
 
-    def nc_stage(self, name: str, compute) -> xr.Dataset:
-        """Load ``name.nc`` if it holds this run's key, else compute, write and return it."""
+    def stored(self, name: str) -> xr.Dataset | None:
+        """Return ``name.nc`` if it holds this run's key, else None."""
         path = self.out / f"{name}.nc"
         if path.exists():
             try:
@@ -119,8 +120,16 @@ class RunContext:
                     return ds
             except Exception:  # unreadable: recompute
                 pass
+        return None
+
+    def nc_stage(self, name: str, compute) -> xr.Dataset:
+        """Load ``name.nc`` if it holds this run's key, else compute, write and return it."""
+        ds = self.stored(name)
+        if ds is not None:
+            return ds
         ds = compute().assign_attrs(run_key=self.key, software_version=__version__,
                                     dependency_versions=dependency_versions(), case_name=self.case.name)
+        path = self.out / f"{name}.nc"
         write_dataset(ds, path)
         return read_dataset(path)
 
@@ -333,8 +342,43 @@ def worst_case_stage(ctx: RunContext, name: str, case: Case | None = None, tag: 
     from offload.studies.operability import study_worst_case
 
     case = case or ctx.case
-    return ctx.nc_stage(f"{worst_case_stem(name)}{tag}", lambda: _quiet(
+    stem = f"{worst_case_stem(name)}{tag}"
+    future = ctx.pending.pop(stem, None)
+    if future is not None:  # on a worker (:func:`_submit_worst_cases`): its levels logged from its attributes
+        ds = ctx.nc_stage(stem, future.result)
+        a = ds.attrs
+        grid = (f"level {a['output_grid_level']}, change {a['output_grid_max_relative_change']:.2e}"
+                if "output_grid_level" in a else "the BEM grid")
+        ctx.log(f"[operability] {name}{tag}: {ds.sizes['omega']} output frequencies ({grid}; on a worker)")
+        return ds
+    return ctx.nc_stage(stem, lambda: _quiet(
         study_worst_case, case, name, cache_dir=ctx.cache, log=lambda m: ctx.log(f"[operability] {name}{tag}: {m}")))
+
+
+def _submit_worst_cases(ctx: RunContext) -> None:
+    """Start every operability's worst case not yet written, at each tank damping ratio, on the run's workers.
+
+    Each is an independent computation from the cached exteriors (:func:`worst_case_stage`,
+    :func:`stage_tank_damping`): on local workers, which read this machine's cache, they run side by
+    side while this process goes on; :func:`worst_case_stage` takes their results.
+    """
+    from functools import partial
+
+    from offload.run_files import worst_case_stem
+    from offload.studies.operability import study_worst_case
+
+    if not getattr(ctx.executor, "shares_files", False):
+        return
+    ratios = dict.fromkeys([0.0, *ctx.case.output_grid.tank_damping_ratios])
+    for name, study in ctx.case.transfer.items():
+        if not study.operability:
+            continue
+        for zeta in ratios:
+            stem = f"{worst_case_stem(name)}{'' if zeta == 0 else f'_tank_damping_{zeta:g}'}"
+            if stem not in ctx.pending and ctx.stored(stem) is None:
+                case = ctx.case if zeta == 0 else ctx.case.with_tank_damping(zeta)
+                ctx.pending[stem] = ctx.executor.submit(partial(_quiet, study_worst_case, case, name,
+                                                                cache_dir=ctx.cache))
 
 
 def _featured_condition(case: Case, vessel: str, sweep: list[str]) -> str:
@@ -447,6 +491,7 @@ def stage_operability(ctx: RunContext) -> dict:
     from offload.studies.operability import convergence_summary, site_series, study_operability
 
     summary = {}
+    _submit_worst_cases(ctx)
     series = site_series(ctx.case)  # the [site] series, None without one
     for name, study in ctx.case.transfer.items():
         if not study.operability:

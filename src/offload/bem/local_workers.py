@@ -80,6 +80,7 @@ class LocalWorkers(Executor):
 
     keeps_tasks = True  # the stages may send whole batches (offload.pipeline)
     single_threaded = True  # the transfer arrangements take the iterative solves (docs/bem-levers.md (g))
+    shares_files = True  # the workers read this machine's files: the run's cache (offload.pipeline)
 
     def __init__(self, count: int):
         if int(count) < 2:
