@@ -59,16 +59,24 @@ def decode_complex(ds: xr.Dataset, *, flagged_only: bool = True) -> xr.Dataset:
     xr.Dataset
         The dataset with complex variables.
     """
-    out = ds.copy()
-    for name in list(out.data_vars):
-        var = out[name]
-        if _COMPLEX_DIM in var.dims and (var.attrs.get("offload_complex") == 1 or not flagged_only):
-            value = var.sel({_COMPLEX_DIM: "re"}) + 1j * var.sel({_COMPLEX_DIM: "im"})
-            value.attrs = {k: v for k, v in var.attrs.items() if k != "offload_complex"}
-            out[name] = value.drop_vars(_COMPLEX_DIM, errors="ignore")
-    if _COMPLEX_DIM in out.coords:
-        out = out.drop_vars(_COMPLEX_DIM)
-    return out
+    # the variables built directly, one Dataset at the end: assigning each restored variable to the
+    # dataset aligns it anew (25 ms a file of the BEM cache, most of reading it)
+    labels = [str(c) for c in ds[_COMPLEX_DIM].values] if _COMPLEX_DIM in ds.coords else []
+    data_vars = {}
+    for name, var in ds.data_vars.items():
+        v = var.variable
+        if _COMPLEX_DIM in v.dims and (v.attrs.get("offload_complex") == 1 or not flagged_only):
+            if not {"re", "im"} <= set(labels):
+                raise KeyError(f"variable {name!r}: its {_COMPLEX_DIM!r} dimension is not labelled re, im")
+            axis = v.dims.index(_COMPLEX_DIM)
+            value = np.take(v.values, labels.index("re"), axis=axis) + 1j * np.take(v.values, labels.index("im"),
+                                                                                    axis=axis)
+            attrs = {k: a for k, a in v.attrs.items() if k != "offload_complex"}
+            data_vars[name] = xr.Variable(tuple(d for d in v.dims if d != _COMPLEX_DIM), value, attrs)
+        else:
+            data_vars[name] = v
+    coords = {k: c.variable for k, c in ds.coords.items() if k != _COMPLEX_DIM}
+    return xr.Dataset(data_vars, coords=coords, attrs=ds.attrs)
 
 
 def write_dataset(ds: xr.Dataset, path: str | os.PathLike) -> Path:

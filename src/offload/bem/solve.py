@@ -539,7 +539,7 @@ def solve_exterior(
                                    progress=progress, description=description, total=len(w))
         by_omega.update(zip(missing, solved))
     parts = [by_omega[k] for k in sorted(by_omega)]
-    parts = [p.drop_attrs() if hasattr(p, "drop_attrs") else p for p in parts]
+    parts = [_without_attrs(p) for p in parts]
     out = xr.concat(parts, dim="omega")
     out["excitation_force"] = out["Froude_Krylov_force"] + out["diffraction_force"]
     out.attrs.update(
@@ -550,6 +550,21 @@ def solve_exterior(
         cache_key=key, deep_water_kh=-1.0 if deep_water_kh is None else float(deep_water_kh),
         deep_water_omegas=out["omega"].values[uses_deep_water(out["omega"].values, env, deep_water_kh)],
     )
+    return out
+
+
+def _without_attrs(ds: xr.Dataset, deep: bool = True) -> xr.Dataset:
+    """Return ``ds`` without its attributes (the cache's key and frequency), ``deep``: its variables' too.
+
+    A fresh solve's dataset and the same read from the cache (which adds units and names) then join
+    alike. Not xarray's ``drop_attrs``, which rebuilds the dataset variable by variable (28 ms a
+    cached frequency).
+    """
+    out = ds.copy(deep=False)
+    out.attrs = {}
+    if deep:
+        for v in out.variables.values():
+            v.attrs = {}
     return out
 
 
@@ -630,10 +645,7 @@ def solve_reduced(bodies: list[BEMBody], env: Environment, omega: Sequence[float
         solved = solve_frequencies(task, missing, [extra(om) for om in missing], executor=executor,
                                    on_result=cache.store, progress=progress, description=description, total=len(w))
         by_omega.update(zip(missing, solved))
-    parts = [by_omega[k].copy() for k in sorted(by_omega)]
-    for p in parts:  # the cache's key and frequency: not the joined dataset's
-        p.attrs = {}
-    return xr.concat(parts, dim="omega")
+    return xr.concat([_without_attrs(by_omega[k], deep=False) for k in sorted(by_omega)], dim="omega")
 
 
 def solve_with_details(bodies: list[BEMBody], env: Environment, omega: Sequence[float],
