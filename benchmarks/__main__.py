@@ -25,6 +25,7 @@ def suite() -> dict:
     from benchmarks.bench_bem import bench_fidelity, bench_memory, bench_profile, bench_scaling
     from benchmarks.bench_convergence import bench_convergence
     from benchmarks.bench_drift import bench_drift
+    from benchmarks.bench_drift_database import bench_drift_database
     from benchmarks.bench_iterative import bench_iterative
     from benchmarks.bench_levers import bench_deep_water, bench_interpolation
     from benchmarks.bench_mooring import bench_mooring
@@ -36,7 +37,8 @@ def suite() -> dict:
 
     return {"fidelity": bench_fidelity, "study": bench_study, "transfer": bench_transfer, "scaling": bench_scaling,
             "profile": bench_profile, "memory": bench_memory, "deep_water": bench_deep_water,
-            "interpolation": bench_interpolation, "iterative": bench_iterative, "drift": bench_drift, "pipeline": bench_pipeline, "tanks": _tanks,
+            "interpolation": bench_interpolation, "iterative": bench_iterative, "drift": bench_drift,
+            "drift_database": bench_drift_database, "pipeline": bench_pipeline, "tanks": _tanks,
             "convergence": bench_convergence, "mooring": bench_mooring, "modes": bench_modes, "workers": bench_workers}
 
 

@@ -159,6 +159,11 @@ def test_run_on_a_cluster_equals_the_local_run(dask_scheduler, small_run, tmp_pa
         assert sorted(dask.data_vars) == sorted(local.data_vars), name
         for v in local.data_vars:
             np.testing.assert_array_equal(dask[v].values, local[v].values, err_msg=f"{name}: {v}")
+    # the mooring stage's drift database went to the cluster too (each frequency reduced there)
+    a, b = read_dataset(small_run / "drift_terminal.nc"), read_dataset(out / "drift_terminal.nc")
+    for v in a.data_vars:
+        np.testing.assert_allclose(b[v].values, a[v].values, rtol=1e-10, atol=1e-10 * float(np.abs(a[v]).max()),
+                                   err_msg=f"drift: {v}")
     cached = sorted((out / "cache" / "exterior").rglob("omega_*.nc"))
     n = load_case(SMALL_CASE).omega.size
-    assert len(cached) == 3 * n  # the frequencies of both vessels and of the tandem pair
+    assert len(cached) == 4 * n  # the frequencies of both vessels, of the tandem pair and of the drift

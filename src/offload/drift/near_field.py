@@ -81,10 +81,12 @@ def _plain_mesh(mesh):
     docs/geometry.md), in the panel order of the symmetric solve's sources. The same object for
     the same ``mesh`` (its panel geometry computed once).
     """
-    if mesh not in _PLAIN:
-        full = exact_full_mesh(mesh)
-        _PLAIN[mesh] = full.merged() if hasattr(full, "merged") else full  # other symmetries: Capytaine's
-    return _PLAIN[mesh]
+    if mesh in _PLAIN:
+        return _PLAIN[mesh]
+    full = exact_full_mesh(mesh)
+    plain = full.merged() if hasattr(full, "merged") else full  # other symmetries: Capytaine's
+    _PLAIN[mesh] = plain
+    return plain
 
 
 def waterline_edges(mesh, tol: float = 1e-6) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -331,8 +333,9 @@ def _flow_geometry(body) -> _FlowGeometry:
     s, e, nw = waterline_edges(rows)
     # an edge's start is its neighbour's end: evaluate each distinct point once
     distinct, index = np.unique(_simpson_points(s, e), axis=0, return_inverse=True)
-    _GEOMETRY[key] = _FlowGeometry(columns, reflection, sources, rows, s, e, nw, distinct, index.ravel())
-    return _GEOMETRY[key]
+    geometry = _FlowGeometry(columns, reflection, sources, rows, s, e, nw, distinct, index.ravel())
+    _GEOMETRY[key] = geometry
+    return geometry
 
 
 def near_field_mean_drift(solver, diffraction, radiation: Sequence = (), motion: dict[str, complex] | None = None,
