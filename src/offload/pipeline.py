@@ -355,6 +355,11 @@ def worst_case_stage(ctx: RunContext, name: str, case: Case | None = None, tag: 
         study_worst_case, case, name, cache_dir=ctx.cache, log=lambda m: ctx.log(f"[operability] {name}{tag}: {m}")))
 
 
+def _tank_damping_tag(zeta: float) -> str:
+    """Return the file tag of a worst case at tank damping ratio ``zeta`` ("" for the undamped tanks)."""
+    return "" if zeta == 0 else f"_tank_damping_{zeta:g}"
+
+
 def _submit_worst_cases(ctx: RunContext) -> None:
     """Start every operability's worst case not yet written, at each tank damping ratio, on the run's workers.
 
@@ -374,7 +379,7 @@ def _submit_worst_cases(ctx: RunContext) -> None:
         if not study.operability:
             continue
         for zeta in ratios:
-            stem = f"{worst_case_stem(name)}{'' if zeta == 0 else f'_tank_damping_{zeta:g}'}"
+            stem = f"{worst_case_stem(name)}{_tank_damping_tag(zeta)}"
             if stem not in ctx.pending and ctx.stored(stem) is None:
                 case = ctx.case if zeta == 0 else ctx.case.with_tank_damping(zeta)
                 ctx.pending[stem] = ctx.executor.submit(partial(_quiet, study_worst_case, case, name,
@@ -564,7 +569,7 @@ def stage_tank_damping(ctx: RunContext) -> dict:
             rows = []
             for zeta in ctx.case.output_grid.tank_damping_ratios:
                 case = ctx.case.with_tank_damping(zeta)
-                worst = worst_case_stage(ctx, name, case, tag="" if zeta == 0 else f"_tank_damping_{zeta:g}")
+                worst = worst_case_stage(ctx, name, case, tag=_tank_damping_tag(zeta))
                 result = study_operability(case, name, worst["amplitude"])
                 c = result.curve
                 rows.append({"tank_damping_ratio": zeta, "operability_percent": result.operability_percent,

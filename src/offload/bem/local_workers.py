@@ -1,4 +1,4 @@
-"""Worker processes on this machine as an executor for the BEM frequency sweeps (issue 24).
+"""Worker processes on this machine as an executor for the BEM frequency sweeps and the run's other independent work (issue 24).
 
 One process with two BLAS and OpenMP threads leaves much of the second core idle during a
 frequency (the Python parts of the assembly, the single-threaded steps of the solves); two
