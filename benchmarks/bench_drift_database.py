@@ -54,7 +54,7 @@ class _Forgetful(dict):
 
 
 @contextmanager
-def _remeshed():
+def remeshed():
     """The panel geometry rebuilt per result and frequency, as before (module docstring)."""
     import numpy as np
 
@@ -103,7 +103,7 @@ def bench_drift_database(quick: bool = False, *, count: int = 4) -> dict:
             t0 = time.perf_counter()
             kwargs = dict(progress=False, cache_dir=os.path.join(tmp, label))
             if label == "remeshed":
-                with _remeshed():
+                with remeshed():
                     out[label] = drift_database(case, "flng", ["operating"], sea, **kwargs)
             elif label == "here":
                 out[label] = drift_database(case, "flng", ["operating"], sea, **kwargs)

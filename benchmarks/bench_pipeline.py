@@ -47,11 +47,10 @@ TARGETS = {"coarse": 20 * 60.0, "standard": 60 * 60.0}
 @contextlib.contextmanager
 def bem_solve_windows():
     """Record the (start, end) perf_counter times of every per-frequency BEM computation of the main
-    job (:class:`~offload.bem.solve.ExteriorTask`, :class:`~offload.bem.damping_lid.LidTask`, the
-    drift's :func:`~offload.bem.solve.solve_with_details` and its near-field post-processing
-    :func:`~offload.drift.mean_drift.mean_drift_from_results`) while the block runs; yields the list."""
+    job (:class:`~offload.bem.solve.ExteriorTask`, :class:`~offload.bem.damping_lid.LidTask`, and the
+    drift's :class:`~offload.bem.solve.DetailedTask`: its solve with the near-field post-processing)
+    while the block runs; yields the list."""
     from offload.bem import damping_lid, solve
-    from offload.drift import mean_drift
 
     windows: list[tuple[float, float]] = []
 
@@ -65,19 +64,14 @@ def bem_solve_windows():
                 windows.append((t0, time.perf_counter()))
         return wrapped
 
-    saved = (solve.ExteriorTask.__call__, damping_lid.LidTask.__call__, solve.solve_with_details,
-             mean_drift.mean_drift_from_results)
+    saved = (solve.ExteriorTask.__call__, damping_lid.LidTask.__call__, solve.DetailedTask.__call__)
     solve.ExteriorTask.__call__ = timing(saved[0])
     damping_lid.LidTask.__call__ = timing(saved[1])
-    # the drift stage imports these at call time; the second is per frequency too (the near-field
-    # velocities on the hull from the Green function's gradient)
-    solve.solve_with_details = timing(saved[2])
-    mean_drift.mean_drift_from_results = timing(saved[3])
+    solve.DetailedTask.__call__ = timing(saved[2])
     try:
         yield windows
     finally:
-        (solve.ExteriorTask.__call__, damping_lid.LidTask.__call__, solve.solve_with_details,
-         mean_drift.mean_drift_from_results) = saved
+        solve.ExteriorTask.__call__, damping_lid.LidTask.__call__, solve.DetailedTask.__call__ = saved
 
 
 def run_stages(fidelity: str, stride: int = 1) -> tuple[dict, dict, int]:

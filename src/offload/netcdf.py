@@ -68,15 +68,16 @@ def decode_complex(ds: xr.Dataset, *, flagged_only: bool = True) -> xr.Dataset:
         if _COMPLEX_DIM in v.dims and (v.attrs.get("offload_complex") == 1 or not flagged_only):
             if not {"re", "im"} <= set(labels):
                 raise KeyError(f"variable {name!r}: its {_COMPLEX_DIM!r} dimension is not labelled re, im")
-            axis = v.dims.index(_COMPLEX_DIM)
-            value = np.take(v.values, labels.index("re"), axis=axis) + 1j * np.take(v.values, labels.index("im"),
-                                                                                    axis=axis)
-            attrs = {k: a for k, a in v.attrs.items() if k != "offload_complex"}
-            data_vars[name] = xr.Variable(tuple(d for d in v.dims if d != _COMPLEX_DIM), value, attrs)
+            value = (v.isel({_COMPLEX_DIM: labels.index("re")})
+                     + 1j * v.isel({_COMPLEX_DIM: labels.index("im")}))  # lazy data stays lazy
+            value.attrs = {k: a for k, a in v.attrs.items() if k != "offload_complex"}
+            data_vars[name] = value
         else:
             data_vars[name] = v
     coords = {k: c.variable for k, c in ds.coords.items() if k != _COMPLEX_DIM}
-    return xr.Dataset(data_vars, coords=coords, attrs=ds.attrs)
+    out = xr.Dataset(data_vars, coords=coords, attrs=ds.attrs)
+    out.encoding = dict(ds.encoding)
+    return out
 
 
 def write_dataset(ds: xr.Dataset, path: str | os.PathLike) -> Path:

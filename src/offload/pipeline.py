@@ -355,9 +355,12 @@ def worst_case_stage(ctx: RunContext, name: str, case: Case | None = None, tag: 
         study_worst_case, case, name, cache_dir=ctx.cache, log=lambda m: ctx.log(f"[operability] {name}{tag}: {m}")))
 
 
-def _tank_damping_tag(zeta: float) -> str:
-    """Return the file tag of a worst case at tank damping ratio ``zeta`` ("" for the undamped tanks)."""
-    return "" if zeta == 0 else f"_tank_damping_{zeta:g}"
+def _tank_damping_variant(ctx: RunContext, zeta: float) -> tuple[str, Case]:
+    """Return the file tag and the case of the worst case at tank damping ratio ``zeta``.
+
+    ("" and the run's case for 0: the operability's own worst case.)
+    """
+    return ("", ctx.case) if zeta == 0 else (f"_tank_damping_{zeta:g}", ctx.case.with_tank_damping(zeta))
 
 
 def _submit_worst_cases(ctx: RunContext) -> None:
@@ -379,9 +382,9 @@ def _submit_worst_cases(ctx: RunContext) -> None:
         if not study.operability:
             continue
         for zeta in ratios:
-            stem = f"{worst_case_stem(name)}{_tank_damping_tag(zeta)}"
+            tag, case = _tank_damping_variant(ctx, zeta)
+            stem = f"{worst_case_stem(name)}{tag}"
             if stem not in ctx.pending and ctx.stored(stem) is None:
-                case = ctx.case if zeta == 0 else ctx.case.with_tank_damping(zeta)
                 ctx.pending[stem] = ctx.executor.submit(partial(_quiet, study_worst_case, case, name,
                                                                 cache_dir=ctx.cache))
 
@@ -569,7 +572,8 @@ def stage_tank_damping(ctx: RunContext) -> dict:
             rows = []
             for zeta in ctx.case.output_grid.tank_damping_ratios:
                 case = ctx.case.with_tank_damping(zeta)
-                worst = worst_case_stage(ctx, name, case, tag=_tank_damping_tag(zeta))
+                tag, worst_case = _tank_damping_variant(ctx, zeta)
+                worst = worst_case_stage(ctx, name, worst_case, tag=tag)
                 result = study_operability(case, name, worst["amplitude"])
                 c = result.curve
                 rows.append({"tank_damping_ratio": zeta, "operability_percent": result.operability_percent,
@@ -811,6 +815,9 @@ def _run_stages(ctx: RunContext, local) -> dict:
     summary["operability"] = timed("operability", stage_operability)
     summary["tank_damping"] = timed("tank_damping", stage_tank_damping)
     summary["mooring"] = timed("mooring_and_drift", stage_mooring_and_drift)
+    for stem in list(ctx.pending):  # started but not needed after all (e.g. a stage read back from its file)
+        state = "cancelled" if ctx.pending.pop(stem).cancel() else "left to finish, its result not used"
+        log(f"[operability] {stem}: not needed: {state}")
     if local is not None:  # the last BEM (the drift) done: the workers' memory back
         local.shutdown()
         ctx.executor = None

@@ -24,16 +24,16 @@ one).
 from __future__ import annotations
 
 import logging
-
-import capytaine as cpt
 import weakref
 
+import capytaine as cpt
 import numpy as np
 import pytest
 import xarray as xr
 from capytaine.bem.problems_and_results import DiffractionResult, RadiationResult
 
 from benchmarks.bench_drift import full_mesh_operators
+from benchmarks.bench_drift_database import remeshed
 from offload.bem import flow as bem_flow
 from offload.bem.bodies import BEMBody
 from offload.bem.solve import solve_with_details
@@ -140,6 +140,18 @@ def test_shared_operators_equal_result_by_result(barge_results, moving):
         for ref in (one, former):
             err = np.abs(got - ref) / (force * np.array([1.0, 1.0, 40.0]))
             assert np.all(err < RTOL), (d.omega, d.wave_direction, err)
+
+
+def test_geometry_built_once_changes_nothing(barge_results):
+    # each body's plain mesh and flow geometry kept (the memos) and the waterline potential by the
+    # Green function's evaluate, against both rebuilt for every result as before (the benchmark's
+    # `remeshed`): the same numbers in the same order, so equal to the last bit
+    solver, results = barge_results
+    rao = _synthetic_rao(results)
+    kept = mean_drift_from_results(solver, results, rao)
+    with remeshed():
+        rebuilt = mean_drift_from_results(solver, results, rao)
+    xr.testing.assert_identical(kept, rebuilt)
 
 
 def test_one_build_per_frequency(barge_results, monkeypatch):

@@ -4,10 +4,11 @@ Each frequency is solved with source strengths and reduced to its drift where it
 (offload.bem.solve.solve_reduced), cached per frequency. Against the independent path: one
 solve of every frequency with details kept (solve_with_details) and the drift of all results at
 once (mean_drift_from_results), as the database was computed before. Then: a second call reads
-the cache and solves nothing; other RAOs are another key (the cache never serves a drift of other
-motions); the run's local workers give the same numbers.
+the cache and solves nothing; a call with one frequency's file gone solves that one alone and returns
+the same dataset (a resumed stage); other RAOs are another key (the cache never serves a drift of
+other motions); the run's local workers give the same numbers.
 
-Body: the small pipeline case's carrier (40 x 12 x 4 m box) in its two conditions, three
+Body: the small pipeline case's carrier (40 x 12 x 4 m box) in its two conditions, its six
 frequencies, head and beam seas; far and near field.
 """
 
@@ -81,7 +82,18 @@ def test_by_frequency_equals_all_at_once_and_is_cached(carrier, tmp_path, monkey
     with monkeypatch.context() as m:
         m.setattr(bem_solve.DetailedTask, "__call__", no_solve)
         again = drift_database(case, "carrier", CONDITIONS, sea, progress=False, cache_dir=tmp_path)
-    xr.testing.assert_equal(again, by_frequency)  # the values; the cache file adds units and names
+    xr.testing.assert_identical(again, by_frequency)
+    (folder,) = (tmp_path / "exterior").iterdir()
+    files = sorted(folder.glob("omega_*.nc"))
+    assert len(files) == sea.sizes["omega"]
+    files[2].unlink()  # as if the stage had been interrupted before that frequency
+    solved = []
+    original = bem_solve.DetailedTask.__call__
+    with monkeypatch.context() as m:
+        m.setattr(bem_solve.DetailedTask, "__call__", lambda self, om, *a: solved.append(om) or original(self, om, *a))
+        resumed = drift_database(case, "carrier", CONDITIONS, sea, progress=False, cache_dir=tmp_path)
+    assert solved == [float(sea["omega"][2])]
+    xr.testing.assert_identical(resumed, by_frequency)
     # other motions: another key, solved afresh (the drift is quadratic in the RAOs: 4x where the
     # hull's own diffraction is negligible, not the cached numbers)
     doubled = sea.assign(rao=2 * sea["rao"])

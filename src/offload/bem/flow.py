@@ -21,6 +21,7 @@ from capytaine.post_pro import compute_kochin
 
 from offload.bem.bodies import capytaine_system
 from offload.bem.near_far import influence_block
+from offload.errors import InputError
 
 
 def incident_potential(points: np.ndarray, problem) -> np.ndarray:
@@ -104,14 +105,22 @@ def source_velocity_operator(solver, rows, sources, gf: dict) -> np.ndarray:
 def source_potential_operator(solver, points: np.ndarray, sources, gf: dict) -> np.ndarray:
     """Return the source integrals over the panels ``sources`` at ``points`` [m].
 
-    (n, m) matrix of the Green function's source integrals over the panels ``sources`` at
-    ``points`` (n, 3) [m] (Capytaine's S matrix with points as rows).
+    (n, m) matrix of the Green function's source integrals over the panels ``sources`` (a plain
+    Capytaine ``Mesh``, not a symmetric one) at ``points`` (n, 3) [m] (Capytaine's S matrix with
+    points as rows).
+
+    Raises
+    ------
+    InputError
+        If the Green function returned NaN (as Capytaine's ``build_S_matrix`` checks).
     """
     # the Green function's own evaluate, as Capytaine's build_S_matrix does row by row: that one
     # copies the mesh (mesh.merged()) and so recomputes its panel geometry in Python loops on every
     # call, and above 500 points returns a LazyMatrix that rebuilds its rows on every product
-    S, _ = solver.engine.green_function.evaluate(np.asarray(points, float), sources, **gf)
-    return np.asarray(S)
+    S = np.asarray(solver.engine.green_function.evaluate(np.asarray(points, float), sources, **gf)[0])
+    if np.isnan(S).any():
+        raise InputError("points", "the Green function is NaN at some of the points (a point on a panel?)")
+    return S
 
 
 def radiation_and_incident_flow(bodies: Sequence, env, omega: float, wave_direction: Sequence[float]):

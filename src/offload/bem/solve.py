@@ -556,9 +556,9 @@ def solve_exterior(
 def _without_attrs(ds: xr.Dataset, deep: bool = True) -> xr.Dataset:
     """Return ``ds`` without its attributes (the cache's key and frequency), ``deep``: its variables' too.
 
-    A fresh solve's dataset and the same read from the cache (which adds units and names) then join
-    alike. Not xarray's ``drop_attrs``, which rebuilds the dataset variable by variable (28 ms a
-    cached frequency).
+    With ``deep`` a fresh solve's dataset and the same read from the cache (which adds units and
+    names) join alike. Not xarray's ``drop_attrs``, which rebuilds the dataset variable by variable
+    (28 ms a cached frequency).
     """
     out = ds.copy(deep=False)
     out.attrs = {}
@@ -617,8 +617,9 @@ def solve_reduced(bodies: list[BEMBody], env: Environment, omega: Sequence[float
     extra : Callable[[float], tuple]
         The further arguments of ``reduce`` at a frequency (e.g. the RAOs there).
     key : str
-        What else ``reduce``'s result depends on (e.g. a hash of the RAOs); the cache key joins it
-        to the bodies', the environment's and the headings'.
+        What else ``reduce``'s result depends on (e.g. a hash of the RAOs and a tag of the
+        reduction's version); the cache key joins it to the bodies', the environment's and the
+        headings'.
     cache_dir
         Cache root (None: the default); its ``exterior`` folder holds one file per frequency.
     executor : Executor | None, optional
@@ -631,21 +632,21 @@ def solve_reduced(bodies: list[BEMBody], env: Environment, omega: Sequence[float
     Returns
     -------
     xr.Dataset
-        The frequencies' datasets joined along ``omega``, sorted.
+        The frequencies' datasets as the cache holds them, joined along ``omega``, sorted.
     """
     w = check_frequencies(omega, env)
     b = check_headings(wave_direction)
     check_memory(bodies)
     cache = FrequencyCache(cache_dir or default_cache_dir(),
                            content_hash("detailed", exterior_key(bodies, env, b, None, "indirect"), key))
-    by_omega = {float(om): ds for om in w if (ds := cache.load(float(om))) is not None}
-    missing = [float(om) for om in sorted(w) if float(om) not in by_omega]
+    missing = [float(om) for om in sorted(w) if cache.load(float(om)) is None]
     if missing:
         task = DetailedTask(bodies, env, b, reduce)
-        solved = solve_frequencies(task, missing, [extra(om) for om in missing], executor=executor,
-                                   on_result=cache.store, progress=progress, description=description, total=len(w))
-        by_omega.update(zip(missing, solved))
-    return xr.concat([_without_attrs(by_omega[k], deep=False) for k in sorted(by_omega)], dim="omega")
+        solve_frequencies(task, missing, [extra(om) for om in missing], executor=executor, on_result=cache.store,
+                          progress=progress, description=description, total=len(w))
+    # every frequency as the cache holds it: a fresh run, a resumed one and a rerun return the same
+    # dataset, attributes included (the cache's units and names; a variable's own notes kept)
+    return xr.concat([_without_attrs(cache.load(float(om)), deep=False) for om in sorted(w)], dim="omega")
 
 
 def solve_with_details(bodies: list[BEMBody], env: Environment, omega: Sequence[float],

@@ -27,6 +27,11 @@ from offload.studies.operability import resolved_band
 from offload.studies.seakeeping import vessel_model
 from offload.waves.spectra import wave_spectrum
 
+#: The version of the drift's reduction in the cache key of :func:`drift_database` (the cached
+#: drifts of another version are not served).
+DRIFT_REDUCTION = "mean drift 2026-12-22: far field (Maruo, Kochin), near field (Pinkster, half rows)"
+
+
 def drift_database(case: Case, vessel: str, conditions: list[str], seakeeping: xr.Dataset,
                    headings: tuple[float, ...] = DRIFT_HEADINGS, *, near_field: bool = True,
                    progress: bool = True, cache_dir=None, executor: Executor | None = None) -> xr.Dataset:
@@ -70,11 +75,13 @@ def drift_database(case: Case, vessel: str, conditions: list[str], seakeeping: x
     raos = xr.concat([at_heading(raos, b) for b in headings], dim="wave_direction").assign_coords(
         wave_direction=list(headings), condition=list(conditions)).transpose("condition", "omega", ...)
     w = raos["omega"].values
-    key = content_hash("mean drift", near_field, list(conditions), raos["radiating_dof"].values.astype(str).tolist(),
-                       raos.values)
+    at = {float(om): raos.isel(omega=[i]) for i, om in enumerate(w)}
+    # DRIFT_REDUCTION names the reduction's version: change it when the drift's formulas change
+    key = content_hash(DRIFT_REDUCTION, near_field, list(conditions),
+                       raos["radiating_dof"].values.astype(str).tolist(), raos.values)
     return solve_reduced([BEMBody(vessel, model.hull.wetted, lid_mesh=model.hull.lid)], case.environment, w,
                          list(headings), partial(_drift_at_frequency, near_field=near_field),
-                         lambda om: (raos.sel(omega=[om]),), key, cache_dir=cache_dir, executor=executor,
+                         lambda om: (at[float(om)],), key, cache_dir=cache_dir, executor=executor,
                          progress=progress, description=f"BEM drift {vessel}")
 
 
