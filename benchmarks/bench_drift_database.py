@@ -114,7 +114,7 @@ def bench_drift_database(quick: bool = False, *, count: int = 4) -> dict:
             loads.append(os.getloadavg()[0])
     ref = out["here"]
     force = max(float(np.abs(ref[k]).max()) for k in ref.data_vars if not k.endswith("yaw"))
-    length = float(hull.upper[0] - hull.lower[0])
+    length = float(np.ptp(hull.wetted.vertices[:, 0]))
     diffs = {label: max(float(np.abs(out[label][k] - ref[k]).max()) / (force * length if k.endswith("yaw")
                                                                        else float(np.abs(ref[k]).max()))
                         for k in ref.data_vars) for label in ("remeshed", "workers")}
