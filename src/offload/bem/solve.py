@@ -639,14 +639,16 @@ def solve_reduced(bodies: list[BEMBody], env: Environment, omega: Sequence[float
     check_memory(bodies)
     cache = FrequencyCache(cache_dir or default_cache_dir(),
                            content_hash("detailed", exterior_key(bodies, env, b, None, "indirect"), key))
-    missing = [float(om) for om in sorted(w) if cache.load(float(om)) is None]
+    held = {float(om): cache.load(float(om)) for om in sorted(w)}
+    missing = [om for om, ds in held.items() if ds is None]
     if missing:
         task = DetailedTask(bodies, env, b, reduce)
         solve_frequencies(task, missing, [extra(om) for om in missing], executor=executor, on_result=cache.store,
                           progress=progress, description=description, total=len(w))
-    # every frequency as the cache holds it: a fresh run, a resumed one and a rerun return the same
-    # dataset, attributes included (the cache's units and names; a variable's own notes kept)
-    return xr.concat([_without_attrs(cache.load(float(om)), deep=False) for om in sorted(w)], dim="omega")
+        # the solved ones as the cache holds them: a fresh run, a resumed one and a rerun return the
+        # same dataset, attributes included (the cache's units and names; a variable's own notes kept)
+        held.update({om: cache.load(om) for om in missing})
+    return xr.concat([_without_attrs(ds, deep=False) for ds in held.values()], dim="omega")
 
 
 def solve_with_details(bodies: list[BEMBody], env: Environment, omega: Sequence[float],

@@ -15,7 +15,8 @@ from offload.cli.common import load_checked_case, scheduler_option
 @click.option("--overwrite", is_flag=True,
               help="OUT holds another case's results: remove them (the BEM cache stays) instead of refusing.")
 @click.option("--workers", type=click.IntRange(min=1), default=None,
-              help="Processes on this machine sharing the BEM frequencies (same results to round-off). "
+              help="Processes on this machine sharing the BEM frequencies (seakeeping, transfer, drift) and the "
+                   "operability's worst cases (same results to round-off). "
                    "Default: one per core, as many as the memory holds one frequency each; 1: this process "
                    "alone. Ignored with --scheduler.")
 @scheduler_option

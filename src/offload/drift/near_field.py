@@ -291,20 +291,21 @@ def flow_operators(solver, result) -> FlowOperators:
     gf = green_parameters(result)
     gradient = source_velocity_operator(solver, g.rows, g.sources, gf)
     S_wl = source_potential_operator(solver, g.distinct, g.sources, gf)
-    s, e, nw = g.starts, g.ends, g.normals
-    if g.reflection is not None:
-        s, e, nw = (np.concatenate([s, s * g.reflection]), np.concatenate([e, e * g.reflection]),
-                    np.concatenate([nw, nw * g.reflection[:2]]))
     return FlowOperators(body=body, wavenumber=float(result.encounter_wavenumber),
                          water_depth=float(result.water_depth), free_surface=float(result.free_surface),
-                         columns=g.columns, reflection=g.reflection, gradient=gradient, waterline_starts=s,
-                         waterline_ends=e, waterline_normals=nw, waterline_points=_simpson_points(s, e),
+                         columns=g.columns, reflection=g.reflection, gradient=gradient, waterline_starts=g.starts,
+                         waterline_ends=g.ends, waterline_normals=g.normals, waterline_points=g.points,
                          waterline_potential=S_wl, waterline_index=g.index)
 
 
 @dataclass(frozen=True)
 class _FlowGeometry:
-    """What :func:`flow_operators` needs of a body at every frequency: its rows, sources and waterline."""
+    """What :func:`flow_operators` needs of a body at every frequency: its rows, sources and waterline.
+
+    ``starts``, ``ends``, ``normals`` and ``points`` as :class:`FlowOperators`' waterline (with a
+    symmetry the mirror images after the rows' edges); ``distinct`` the distinct Simpson points of
+    the rows' edges, ``index`` each of those edges' points among them.
+    """
 
     columns: np.ndarray
     reflection: np.ndarray | None
@@ -313,6 +314,7 @@ class _FlowGeometry:
     starts: np.ndarray
     ends: np.ndarray
     normals: np.ndarray
+    points: np.ndarray
     distinct: np.ndarray
     index: np.ndarray
 
@@ -333,7 +335,11 @@ def _flow_geometry(body) -> _FlowGeometry:
     s, e, nw = waterline_edges(rows)
     # an edge's start is its neighbour's end: evaluate each distinct point once
     distinct, index = np.unique(_simpson_points(s, e), axis=0, return_inverse=True)
-    geometry = _FlowGeometry(columns, reflection, sources, rows, s, e, nw, distinct, index.ravel())
+    if reflection is not None:
+        s, e, nw = (np.concatenate([s, s * reflection]), np.concatenate([e, e * reflection]),
+                    np.concatenate([nw, nw * reflection[:2]]))
+    geometry = _FlowGeometry(columns, reflection, sources, rows, s, e, nw, _simpson_points(s, e), distinct,
+                             index.ravel())
     _GEOMETRY[key] = geometry
     return geometry
 
